@@ -125,10 +125,18 @@ impl Track {
 
     /// Displacements of both rails at (s, t).
     pub fn rail_offsets(&self, s: f64, t: f64) -> RailPairOffsets {
-        RailPairOffsets {
-            left: self.rail_offset(Rail::Left, s, t),
-            right: self.rail_offset(Rail::Right, s, t),
+        let mut p = match &self.irregularity {
+            Some(irr) => irr.rails(s),
+            None => RailPairOffsets::default(),
+        };
+        for jack in &self.jacks {
+            let o = jack.offset(s, t);
+            match jack.rail {
+                Rail::Left => p.left = p.left.plus(o),
+                Rail::Right => p.right = p.right.plus(o),
+            }
         }
+        p
     }
 
     /// Times at which a rig displacement changes slope (integrator restart points).

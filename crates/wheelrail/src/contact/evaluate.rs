@@ -362,6 +362,8 @@ impl WheelsetContactModel {
             for z in 0..side.lookup.zones {
                 let cp = &side.lookup.zone[z];
                 let normal_n = match self.settings.normal {
+                    // zones carrying less than 1e-9 of the wheel load are out of contact
+                    NormalContact::Constraint if side.weight[z] < 1e-9 => 0.0,
                     NormalContact::Constraint => {
                         side.weight[z] * loads[k] * (1.0 + cp.dgap_du * cp.dgap_du).sqrt()
                     }
