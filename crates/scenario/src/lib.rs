@@ -68,6 +68,7 @@
 //! benchmark until the physics scenarios register theirs.
 
 pub mod batch;
+pub mod dqq;
 mod error;
 pub mod loading;
 pub mod params;

@@ -13,6 +13,7 @@
 pub mod assembly;
 pub mod build;
 pub mod contact;
+pub mod dqq;
 pub mod equilibrium;
 mod error;
 pub mod loading;

@@ -1,0 +1,669 @@
+//! ΔQ/Q twist test (thesis §4.2.1, Fig. 4.8; results §4.3.4, Figs. 4.16–4.18): the car stands
+//! on its rails (wheel/rail contact, the wheel loads Q are the multipliers of the normal-contact
+//! constraints), the right rail under the front bogie is raised by 50 mm between 5 s and 10 s
+//! and then held. The thesis ramp is linear (Fig. 4.8b); here it is the C¹ smoothstep
+//! 3τ² − 2τ³ over the same interval, because a step in the velocity of a rail under a
+//! constraint contact is an impulse (the index-reduced contact constraint has no consistent
+//! state across it). Both ramps are quasi-static for the car (5 s against a body bounce
+//! period near 1 s); the peak lift speed is 15 mm/s instead of 10 mm/s. Reported per wheel: ΔQ/Q(t) = (Q(t) − Q₀)/Q₀ (Eq. 4.2) with Q₀ the
+//! load at the static equilibrium, and its maximum magnitude over wheels and time, to compare
+//! with the EN 14363 limit 0.6.
+//!
+//! The same standing car (without the rig motion) carries the failure cases of §4.3.5 (see
+//! [`crate::leak`]): [`CircuitEdits`] removes valves or adds leaks to the vehicle's circuit
+//! before it is compiled.
+
+use crate::contact::WheelRailContact;
+use crate::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
+use crate::loading::{SampleSink, absolute_tolerances};
+use crate::secondary::{PneumaticOptions, PneumaticSecondary, PortState, Secondary};
+use crate::spec::PneumaticEntry;
+use crate::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
+use pneumetro_dae::{Bdf, Dae, SolverOptions, SolverStats, Tolerance};
+use pneumetro_multibody::force_element_outputs;
+use pneumetro_multibody::track::Progression;
+use pneumetro_track::rig::RampShape;
+use pneumetro_track::{Rail, RailJack, Track};
+use pneumetro_wheelrail::contact::ContactSettings;
+use std::sync::Arc;
+use std::time::Instant;
+
+/// The EN 14363 limit of |ΔQ/Q| for the twist test (quoted in thesis §4.2.1).
+pub const EN14363_DQQ_LIMIT: f64 = 0.6;
+
+/// Changes to the vehicle's pneumatic circuit for one run: valves removed (thesis Figs.
+/// 4.16–4.18 compare all valves, no valve and no safety valve) and leaks to the atmosphere
+/// added (§4.3.5).
+#[derive(Clone, Debug, PartialEq)]
+pub struct CircuitEdits {
+    /// Keep the levelling valves.
+    pub levelling_valves: bool,
+    /// Keep the safety valves.
+    pub safety_valves: bool,
+    /// Keep the differential-pressure valves.
+    pub differential_valves: bool,
+    /// Leaks to add: ISO 6358 orifices (Eq. 2.36) from a chamber to the atmosphere.
+    pub leaks: Vec<LeakEdit>,
+}
+
+/// A leak added to a chamber.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LeakEdit {
+    /// Leaking chamber (circuit name, e.g. `front_right`).
+    pub chamber: String,
+    /// ISO 6358 sonic conductance C, m³/(s·Pa); 0 adds nothing.
+    pub conductance_m3_per_s_pa: f64,
+}
+
+impl Default for CircuitEdits {
+    fn default() -> Self {
+        Self {
+            levelling_valves: true,
+            safety_valves: true,
+            differential_valves: true,
+            leaks: Vec::new(),
+        }
+    }
+}
+
+impl CircuitEdits {
+    /// Every valve removed (thesis Fig. 4.16–4.17, "without any valves").
+    pub fn no_valves() -> Self {
+        Self {
+            levelling_valves: false,
+            safety_valves: false,
+            differential_valves: false,
+            leaks: Vec::new(),
+        }
+    }
+
+    /// Whether the circuit is left as it is.
+    pub fn is_identity(&self) -> bool {
+        self.levelling_valves
+            && self.safety_valves
+            && self.differential_valves
+            && self.leaks.iter().all(|l| l.conductance_m3_per_s_pa == 0.0)
+    }
+
+    /// The vehicle `spec` with its circuit edited (the circuit becomes an inline table).
+    pub fn apply(&self, spec: &VehicleSpec) -> Result<VehicleSpec, VehicleError> {
+        if self.is_identity() {
+            return Ok(spec.clone());
+        }
+        let file = spec.file.as_str();
+        let entry = spec.pneumatic.as_ref().ok_or_else(|| {
+            VehicleError::invalid(file, "pneumatic", "the vehicle has no [pneumatic] section")
+        })?;
+        let mut table = match (&entry.circuit_file, &entry.circuit) {
+            (Some(f), None) => {
+                let path = spec.folder.join(f);
+                let text = std::fs::read_to_string(&path).map_err(|e| VehicleError::Io {
+                    file: path.display().to_string(),
+                    message: e.to_string(),
+                })?;
+                text.parse::<toml::Table>()
+                    .map_err(|e| VehicleError::Parse {
+                        file: path.display().to_string(),
+                        message: e.to_string(),
+                    })?
+            }
+            (None, Some(t)) => t.clone(),
+            _ => {
+                return Err(VehicleError::invalid(
+                    file,
+                    "pneumatic",
+                    "give exactly one of circuit_file and circuit",
+                ));
+            }
+        };
+        for (keep, key) in [
+            (self.levelling_valves, "levelling_valve"),
+            (self.safety_valves, "safety_valve"),
+            (self.differential_valves, "differential_valve"),
+        ] {
+            if !keep {
+                table.remove(key);
+            }
+        }
+        for l in &self.leaks {
+            let c = l.conductance_m3_per_s_pa;
+            if !(c.is_finite() && c >= 0.0) {
+                return Err(VehicleError::invalid(
+                    file,
+                    "leak sonic conductance",
+                    format!("{c} m³/(s·Pa) must be finite and ≥ 0"),
+                ));
+            }
+            if c == 0.0 {
+                continue;
+            }
+            let mut leak = toml::Table::new();
+            leak.insert("name".into(), format!("leak_{}", l.chamber).into());
+            leak.insert("chamber".into(), l.chamber.clone().into());
+            leak.insert("conductance_m3_per_s_pa".into(), c.into());
+            let list = table
+                .entry("leak")
+                .or_insert_with(|| toml::Value::Array(Vec::new()));
+            match list {
+                toml::Value::Array(a) => a.push(toml::Value::Table(leak)),
+                _ => {
+                    return Err(VehicleError::invalid(
+                        file,
+                        "pneumatic circuit, field leak",
+                        "must be an array of tables",
+                    ));
+                }
+            }
+        }
+        let mut out = spec.clone();
+        out.pneumatic = Some(PneumaticEntry {
+            circuit_file: None,
+            circuit: Some(table),
+        });
+        Ok(out)
+    }
+}
+
+/// Parameters of the ΔQ/Q test (SI).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DqqScenario {
+    /// h_eq of every chamber, W/K (None: the circuit file's values; the thesis runs this test
+    /// adiabatic, §4.3.4).
+    pub heat_transfer_w_per_k: Option<f64>,
+    /// End of the run, s (thesis: 60 s).
+    pub t_end_s: f64,
+    /// Start of the rail lift, s (thesis: 5 s).
+    pub rig_start_s: f64,
+    /// End of the rail lift, s (thesis: 10 s).
+    pub rig_end_s: f64,
+    /// Lift of the right rail under the front bogie, m (thesis: 50 mm; 0: no rig motion).
+    pub rig_height_m: f64,
+    /// Track abscissa of the car's reference point, m. The lifted stretch spans 3 m to 7 m
+    /// ahead of it (the front bogie of the reference car is 5 m ahead, its wheelsets 1 m either
+    /// side), as in `tracks/thesis_twist_rig.toml`.
+    pub position_m: f64,
+    /// Changes to the circuit (valves removed, leaks).
+    pub circuit: CircuitEdits,
+    /// Sampling interval of the results, s.
+    pub output_interval_s: f64,
+    /// Relative tolerance of the integrator.
+    pub rtol: f64,
+}
+
+impl Default for DqqScenario {
+    fn default() -> Self {
+        Self {
+            heat_transfer_w_per_k: Some(0.0),
+            t_end_s: 60.0,
+            rig_start_s: 5.0,
+            rig_end_s: 10.0,
+            rig_height_m: 0.05,
+            position_m: 15.0,
+            circuit: CircuitEdits::default(),
+            output_interval_s: 0.1,
+            rtol: 1e-4,
+        }
+    }
+}
+
+impl DqqScenario {
+    fn check(&self) -> Result<(), String> {
+        let pos = [
+            ("t_end_s", self.t_end_s),
+            ("output_interval_s", self.output_interval_s),
+            ("rtol", self.rtol),
+        ];
+        for (n, v) in pos {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("{n} = {v} must be finite and > 0"));
+            }
+        }
+        if !(self.rig_start_s.is_finite()
+            && self.rig_start_s >= 0.0
+            && self.rig_end_s.is_finite()
+            && self.rig_end_s > self.rig_start_s)
+        {
+            return Err(format!(
+                "rig_start_s = {} and rig_end_s = {} must satisfy 0 ≤ start < end",
+                self.rig_start_s, self.rig_end_s
+            ));
+        }
+        if !(self.rig_height_m.is_finite() && self.rig_height_m.abs() <= 0.2) {
+            return Err(format!(
+                "rig_height_m = {} must be within ±0.2 m",
+                self.rig_height_m
+            ));
+        }
+        if !(self.position_m.is_finite() && (10.0..=1e4).contains(&self.position_m)) {
+            return Err(format!(
+                "position_m = {} must be in 10 … 10000 m",
+                self.position_m
+            ));
+        }
+        Ok(())
+    }
+
+    /// The rig: a straight track 15 m longer than the car position, the right rail lifted
+    /// over [position + 3, position + 7] m by a smoothstep ramp in time (Fig. 4.8b, see the
+    /// module documentation).
+    pub fn track(&self) -> Result<Track, String> {
+        let track = Track::straight(self.position_m + 15.0);
+        if self.rig_height_m == 0.0 {
+            return Ok(track);
+        }
+        track
+            .with_jack(RailJack {
+                rail: Rail::Right,
+                start_m: self.position_m + 3.0,
+                end_m: self.position_m + 7.0,
+                ramp_m: 0.0,
+                time_s: vec![self.rig_start_s, self.rig_end_s],
+                displacement_m: vec![0.0, self.rig_height_m],
+                shape: RampShape::Smooth,
+            })
+            .map_err(|e| format!("twist rig: {e}"))
+    }
+
+    /// Lift of the rig at time `t`, m.
+    pub fn rig_displacement_m(&self, t: f64) -> f64 {
+        let tau = ((t - self.rig_start_s) / (self.rig_end_s - self.rig_start_s)).clamp(0.0, 1.0);
+        tau * tau * (3.0 - 2.0 * tau) * self.rig_height_m
+    }
+}
+
+/// Why a standing-car run failed.
+#[derive(Debug, thiserror::Error)]
+pub enum DqqError {
+    /// The vehicle description is invalid.
+    #[error(transparent)]
+    Vehicle(#[from] VehicleError),
+    /// A parameter is out of range.
+    #[error("standing-car scenario: {0}")]
+    Parameter(String),
+    /// The equilibrium did not converge.
+    #[error(transparent)]
+    Equilibrium(#[from] crate::equilibrium::EquilibriumError),
+    /// The integration failed at time `t`.
+    #[error("integration failed at t = {t:.6} s: {message}")]
+    Solver {
+        /// Time reached, s.
+        t: f64,
+        /// Solver message.
+        message: String,
+    },
+}
+
+/// Summary of a standing-car run.
+#[derive(Clone, Debug)]
+pub struct DqqRun {
+    /// Channel names (unit in the name).
+    pub channels: Vec<String>,
+    /// Sample times, s (empty unless kept by [`run_dqq`]).
+    pub times: Vec<f64>,
+    /// Samples (empty unless kept by [`run_dqq`]).
+    pub samples: Vec<Vec<f64>>,
+    /// Wheel names (`<wheelset>.<side>`), in the order of [`DqqRun::q0_n`].
+    pub wheels: Vec<String>,
+    /// Wheel loads at the static equilibrium, N.
+    pub q0_n: Vec<f64>,
+    /// Largest |ΔQ/Q| of each wheel over the run.
+    pub dqq_max_per_wheel: Vec<f64>,
+    /// Largest |ΔQ/Q| over wheels and time.
+    pub dqq_max: f64,
+    /// Time of [`DqqRun::dqq_max`], s.
+    pub dqq_max_time_s: f64,
+    /// Air supplied by the levelling valves, kg.
+    pub air_injected_kg: f64,
+    /// Air exhausted to the atmosphere, kg.
+    pub air_exhausted_kg: f64,
+    /// Air stored at the start and at the end, kg.
+    pub air_stored_kg: [f64; 2],
+    /// Solver counters.
+    pub stats: SolverStats,
+    /// Wall time of the integration (equilibrium excluded), s.
+    pub wall_time_s: f64,
+    /// Time reached, s.
+    pub t_end_s: f64,
+}
+
+impl DqqRun {
+    /// Air balance error (stored change − (entered − exhausted)), kg.
+    pub fn air_balance_error_kg(&self) -> f64 {
+        (self.air_stored_kg[1] - self.air_stored_kg[0])
+            - (self.air_injected_kg - self.air_exhausted_kg)
+    }
+    /// Index of a channel.
+    pub fn channel(&self, name: &str) -> Option<usize> {
+        self.channels.iter().position(|c| c == name)
+    }
+    /// The kept history of channel `name`.
+    pub fn history(&self, name: &str) -> Option<Vec<f64>> {
+        let c = self.channel(name)?;
+        Some(self.samples.iter().map(|r| r[c]).collect())
+    }
+}
+
+/// Builds the standing car: the vehicle on the rig's rails with wheel/rail contact (constraint
+/// normal contact, default creep law at the held rolling speed v_min, which makes the creep
+/// forces viscous at rest) and its circuit as edited by the scenario.
+pub fn dqq_dae(
+    spec: &VehicleSpec,
+    sc: &DqqScenario,
+) -> Result<(VehicleDae<PneumaticSecondary>, Arc<Track>), DqqError> {
+    sc.check().map_err(DqqError::Parameter)?;
+    let spec = sc.circuit.apply(spec)?;
+    let radius = spec
+        .wheelsets
+        .first()
+        .map(|w| w.wheel_radius_m)
+        .ok_or_else(|| DqqError::Parameter("the vehicle has no [[wheelset]]".into()))?;
+    let track = Arc::new(sc.track().map_err(DqqError::Parameter)?);
+    let contact = WheelRailContact::s1002_60e1(radius, ContactSettings::default(), track.clone())
+        .map_err(DqqError::Parameter)?;
+    let opts = BuildOptions {
+        track: track.clone(),
+        progression: Progression::stationary(sc.position_m),
+        contact: Some(Arc::new(contact)),
+        fix_wheelsets: false,
+        extensions: Vec::new(),
+    };
+    let vehicle = Vehicle::build(&spec, &opts)?;
+    let sec = PneumaticSecondary::from_vehicle(
+        &vehicle,
+        &PneumaticOptions {
+            heat_transfer_w_per_k: sc.heat_transfer_w_per_k,
+        },
+    )?;
+    Ok((VehicleDae::new(vehicle, sec), track))
+}
+
+/// A prepared standing-car run: model, equilibrium, reported channels.
+pub struct DqqSetup {
+    dae: VehicleDae<PneumaticSecondary>,
+    scenario: DqqScenario,
+    equilibrium: Equilibrium,
+    channels: Vec<(String, String)>,
+    wheels: Vec<String>,
+    q_outputs: Vec<usize>,
+    bumpstop_outputs: Vec<usize>,
+    cb_coords: Vec<usize>,
+    q0: Vec<f64>,
+}
+
+impl DqqSetup {
+    /// Builds the model and solves its static equilibrium (rig at rest, level rails).
+    pub fn new(spec: &VehicleSpec, sc: &DqqScenario) -> Result<Self, DqqError> {
+        let (dae, _track) = dqq_dae(spec, sc)?;
+        let equilibrium = solve_equilibrium(&dae, &EquilibriumOptions::default())?;
+        let vehicle = dae.vehicle();
+        let model = &vehicle.model;
+        let mut channels: Vec<(String, String)> = vec![("rig.displacement_m".into(), "m".into())];
+        let mut wheels = Vec::new();
+        let mut q_outputs = Vec::new();
+        for (k, n) in model.output_names().iter().enumerate() {
+            if let Some(stem) = n.strip_suffix(".q_n") {
+                let wheel = stem.replace(".wheel_rail", "");
+                q_outputs.push(k);
+                wheels.push(wheel);
+            }
+        }
+        if wheels.is_empty() {
+            return Err(DqqError::Parameter(
+                "the vehicle has no wheel on rails (no wheel load output `*.q_n`)".into(),
+            ));
+        }
+        for w in &wheels {
+            channels.push((format!("{w}.q_n"), "N".into()));
+        }
+        for w in &wheels {
+            channels.push((format!("{w}.dqq"), "1".into()));
+        }
+        for a in &vehicle.air_springs {
+            channels.push((format!("{}.z_m", a.name), "m".into()));
+        }
+        for l in &vehicle.levers {
+            channels.push((format!("{}.lever_m", l.name), "m".into()));
+        }
+        let tree = model.tree();
+        let cb_coords: Vec<usize> = match tree.id("carbody").map(|id| tree.body(id)) {
+            Some(cb) if cb.nv == 6 => vec![cb.v_offset + 2, cb.v_offset + 3],
+            _ => Vec::new(),
+        };
+        if !cb_coords.is_empty() {
+            channels.push(("carbody.z_m".into(), "m".into()));
+            channels.push(("carbody.roll_rad".into(), "rad".into()));
+        }
+        let mut bumpstop_outputs = Vec::new();
+        for (k, f) in model.forces().iter().enumerate() {
+            let names = f.output_names();
+            if names.len() == 2 && names[0] == "displacement_m" && names[1] == "force_n" {
+                bumpstop_outputs.push(model.force_offsets(k).2 + 1);
+                channels.push((format!("{}.force_n", f.name()), "N".into()));
+            }
+        }
+        for c in dae.secondary().circuit().log_channels() {
+            channels.push((c.name.clone(), c.unit.to_string()));
+        }
+        let mut setup = Self {
+            dae,
+            scenario: sc.clone(),
+            equilibrium,
+            channels,
+            wheels,
+            q_outputs,
+            bumpstop_outputs,
+            cb_coords,
+            q0: Vec::new(),
+        };
+        let mut ws = setup.dae.workspace();
+        let mut row = Vec::new();
+        let mut log = vec![0.0; setup.dae.secondary().circuit().log_channels().len()];
+        let y0 = setup.equilibrium.y.clone();
+        setup.record(0.0, &y0, &mut ws, &mut row, &mut log)?;
+        setup.q0 = row[1..1 + setup.wheels.len()].to_vec();
+        if let Some((w, q)) = setup
+            .wheels
+            .iter()
+            .zip(&setup.q0)
+            .find(|(_, q)| !(q.is_finite() && **q > 0.0))
+        {
+            return Err(DqqError::Parameter(format!(
+                "wheel {w} carries no load at the static equilibrium (Q₀ = {q} N)"
+            )));
+        }
+        Ok(setup)
+    }
+
+    /// The assembled DAE.
+    pub fn dae(&self) -> &VehicleDae<PneumaticSecondary> {
+        &self.dae
+    }
+
+    /// The static equilibrium the run starts from.
+    pub fn equilibrium(&self) -> &Equilibrium {
+        &self.equilibrium
+    }
+
+    /// Reported channels: (name with unit suffix, SI unit).
+    pub fn channels(&self) -> &[(String, String)] {
+        &self.channels
+    }
+
+    /// Wheel names (`<wheelset>.<side>`).
+    pub fn wheels(&self) -> &[String] {
+        &self.wheels
+    }
+
+    /// Wheel loads at the static equilibrium, N.
+    pub fn q0_n(&self) -> &[f64] {
+        &self.q0
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &DqqScenario {
+        &self.scenario
+    }
+
+    fn record(
+        &self,
+        t: f64,
+        y: &[f64],
+        ws: &mut <VehicleDae<PneumaticSecondary> as Dae>::Workspace,
+        row: &mut Vec<f64>,
+        circuit_log: &mut [f64],
+    ) -> Result<(), DqqError> {
+        let dae = &self.dae;
+        let model = &dae.vehicle().model;
+        dae.ports(t, y, ws).map_err(|e| DqqError::Solver {
+            t,
+            message: e.to_string(),
+        })?;
+        let lambda = &y[dae.layout().lambda..dae.layout().lambda + model.nc()];
+        let inputs = std::mem::take(&mut ws.inputs);
+        force_element_outputs(model, &mut ws.data, t, &inputs, lambda);
+        ws.inputs = inputs;
+        row.clear();
+        row.push(self.scenario.rig_displacement_m(t));
+        for &o in &self.q_outputs {
+            row.push(ws.data.outputs[o]);
+        }
+        for (k, &o) in self.q_outputs.iter().enumerate() {
+            let q0 = self.q0.get(k).copied().unwrap_or(f64::NAN);
+            row.push(ws.data.outputs[o] / q0 - 1.0);
+        }
+        row.extend(ws.z.iter().copied());
+        row.extend(ws.lever.iter().copied());
+        for &c in &self.cb_coords {
+            row.push(y[c]);
+        }
+        for &o in &self.bumpstop_outputs {
+            row.push(ws.data.outputs[o]);
+        }
+        let so = dae.secondary_offset();
+        let ports = PortState {
+            z: &ws.z,
+            zdot: &ws.zdot,
+            lever: &ws.lever,
+        };
+        dae.secondary()
+            .log_values(&y[so..], &ports, &mut ws.secondary, circuit_log);
+        row.extend(circuit_log.iter().copied());
+        Ok(())
+    }
+
+    /// Integrates the run; `on_sample(t, values)` receives every sample (values in the order of
+    /// [`DqqSetup::channels`]) as soon as it is computed. Returns the summary quantities.
+    pub fn run(&self, on_sample: &mut SampleSink<'_>) -> Result<DqqRun, DqqError> {
+        let dae = &self.dae;
+        let sc = &self.scenario;
+        let eq = &self.equilibrium;
+        let circuit = dae.secondary().circuit();
+        let atol = absolute_tolerances(dae, &eq.y, sc.rtol);
+        let mut opts = SolverOptions::with_tolerances(sc.rtol, Tolerance::PerComponent(atol));
+        opts.max_steps = 10_000_000;
+        let fail = |t: f64| {
+            move |e: pneumetro_dae::SolverError| DqqError::Solver {
+                t,
+                message: e.to_string(),
+            }
+        };
+        let mut solver = Bdf::new(dae, opts).map_err(fail(0.0))?;
+        solver.init(0.0, &eq.y, &eq.yp).map_err(fail(0.0))?;
+        dae.init_modes(0.0, &eq.y, solver.workspace_mut())
+            .map_err(|e| DqqError::Solver {
+                t: 0.0,
+                message: e.to_string(),
+            })?;
+        // the ramp's ends (jumps of the rail acceleration) are known times: stop there
+        let corners = if sc.rig_height_m != 0.0 {
+            vec![sc.rig_start_s, sc.rig_end_s]
+        } else {
+            Vec::new()
+        };
+        let mut ws = dae.workspace();
+        let n_circuit = circuit.log_channels().len();
+        let mut circuit_log = vec![0.0; n_circuit];
+        let mut row = Vec::with_capacity(self.channels.len());
+        let base = self.channels.len() - n_circuit;
+        let idx = |name: &str| circuit.log_channel_index(name).map(|i| base + i);
+        let (supplied, exhausted, stored) = (
+            idx("air.supplied_kg"),
+            idx("air.exhausted_kg"),
+            idx("air.stored_kg"),
+        );
+        let pick = |row: &[f64], i: Option<usize>| i.map(|i| row[i]).unwrap_or(f64::NAN);
+        let nw = self.wheels.len();
+        let dqq_cols = 1 + nw..1 + 2 * nw;
+        self.record(0.0, &eq.y, &mut ws, &mut row, &mut circuit_log)?;
+        on_sample(0.0, &row).map_err(|m| DqqError::Solver { t: 0.0, message: m })?;
+        let stored0 = pick(&row, stored);
+        let mut per_wheel = vec![0.0f64; nw];
+        let (mut dqq_max, mut dqq_t) = (0.0f64, 0.0);
+        let n_out = (sc.t_end_s / sc.output_interval_s).round().max(1.0) as usize;
+        let start = Instant::now();
+        let mut next_corner = 0;
+        for k in 1..=n_out {
+            let t_out = (k as f64 * sc.output_interval_s).min(sc.t_end_s);
+            while next_corner < corners.len() && corners[next_corner] <= solver.t() + 1e-12 {
+                next_corner += 1;
+            }
+            if next_corner < corners.len()
+                && corners[next_corner] <= t_out
+                && corners[next_corner] > solver.t()
+            {
+                solver
+                    .set_stop_time(corners[next_corner])
+                    .map_err(fail(solver.t()))?;
+            }
+            solver.solve_to(t_out).map_err(fail(solver.t()))?;
+            if solver.t() < t_out - 1e-12 {
+                solver.solve_to(t_out).map_err(fail(solver.t()))?;
+            }
+            let y = solver.y().to_vec();
+            self.record(t_out, &y, &mut ws, &mut row, &mut circuit_log)?;
+            for (m, v) in per_wheel.iter_mut().zip(&row[dqq_cols.clone()]) {
+                *m = m.max(v.abs());
+                if v.abs() > dqq_max {
+                    dqq_max = v.abs();
+                    dqq_t = t_out;
+                }
+            }
+            on_sample(t_out, &row).map_err(|m| DqqError::Solver {
+                t: t_out,
+                message: m,
+            })?;
+        }
+        let wall = start.elapsed().as_secs_f64();
+        Ok(DqqRun {
+            channels: self.channels.iter().map(|c| c.0.clone()).collect(),
+            times: Vec::new(),
+            samples: Vec::new(),
+            wheels: self.wheels.clone(),
+            q0_n: self.q0.clone(),
+            dqq_max_per_wheel: per_wheel,
+            dqq_max,
+            dqq_max_time_s: dqq_t,
+            air_injected_kg: pick(&row, supplied),
+            air_exhausted_kg: pick(&row, exhausted),
+            air_stored_kg: [stored0, pick(&row, stored)],
+            stats: solver.stats(),
+            wall_time_s: wall,
+            t_end_s: sc.t_end_s,
+        })
+    }
+}
+
+/// Runs the scenario on the vehicle `spec`, keeping every sample.
+pub fn run_dqq(spec: &VehicleSpec, sc: &DqqScenario) -> Result<DqqRun, DqqError> {
+    let setup = DqqSetup::new(spec, sc)?;
+    let mut times = Vec::new();
+    let mut samples = Vec::new();
+    let mut run = setup.run(&mut |t, row| {
+        times.push(t);
+        samples.push(row.to_vec());
+        Ok(())
+    })?;
+    run.times = times;
+    run.samples = samples;
+    Ok(run)
+}
