@@ -20,7 +20,7 @@ Input: a batch file (TOML; paths relative to it):
     t_end_s = 60
     [group.sweep]                   # lists of values
     heat_transfer_w_per_k = [0, 1, 10, 1e4]
-Without BATCH, runs the default study (the thesis's chapter-4 study) into results/.
+Without BATCH, runs the default study crates/scenario/batches/default_study.toml (thesis\nchapter 4 on the reference car: loading, ΔQ/Q, leak sweep) into results/default_study/.
 
 Outputs (in --out DIR):
   runs/<scenario>-<vehicle>-<hash>/   one directory per run, named by the SHA-256 of its
@@ -59,7 +59,18 @@ pub fn run(args: Args, g: &Global) -> Result<(), CliError> {
     let registry = Registry::builtin();
     let (batch, default_out) = match (args.batch, registry.default_study()) {
         (Some(b), _) => (b, None),
-        (None, Some(study)) => (study.batch_file.clone(), Some(study.out_dir.clone())),
+        (None, Some(study)) => {
+            // the study's batch file is named from the repository root; from elsewhere, the
+            // copy in the source tree this binary was built from
+            let file = if study.batch_file.exists() {
+                study.batch_file.clone()
+            } else {
+                std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                    .join("../..")
+                    .join(&study.batch_file)
+            };
+            (file, Some(study.out_dir.clone()))
+        }
         (None, None) => return Err(CliError::not_available(DEFAULT_STUDY_MISSING)),
     };
     let plan = load_batch(&batch, &registry)?;

@@ -160,19 +160,31 @@ fn every_subcommand_explains_inputs_outputs_and_units() {
 }
 
 #[test]
+fn batch_without_a_file_plans_the_default_study() {
+    // run from elsewhere than the repository root: the study is found in the source tree
+    let dir = scratch("default-study");
+    let o = pneumetro(&dir, &["batch", "--dry-run"]);
+    assert_eq!(code(&o), 0, "{}", stderr(&o));
+    let text = stdout(&o);
+    for scenario in ["loading-", "dqq-", "leak-"] {
+        assert!(text.contains(scenario), "no {scenario} run in:\n{text}");
+    }
+    assert_eq!(text.lines().count(), 12, "{text}");
+}
+
+#[test]
 fn commands_without_their_physics_say_so_and_exit_with_1() {
     let dir = scratch("not-available");
-    for args in [vec!["batch"], vec!["run", "curve", "--out", "o"]] {
-        let o = pneumetro(&dir, &args);
-        assert_eq!(code(&o), 1, "{args:?}");
-        let e = stderr(&o);
-        assert!(e.contains("not available in this build: "), "{args:?}: {e}");
-        assert!(
-            e.contains("crates/"),
-            "{args:?} must say what is missing: {e}"
-        );
-        assert!(!dir.join("o").exists());
-    }
+    let args = ["run", "compare", "--out", "o"];
+    let o = pneumetro(&dir, &args);
+    assert_eq!(code(&o), 1, "{args:?}");
+    let e = stderr(&o);
+    assert!(e.contains("not available in this build: "), "{args:?}: {e}");
+    assert!(
+        e.contains("crates/"),
+        "{args:?} must say what is missing: {e}"
+    );
+    assert!(!dir.join("o").exists());
 }
 
 #[test]

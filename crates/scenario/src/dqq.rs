@@ -127,8 +127,9 @@ pub(crate) struct Streamed {
     pub kept: Vec<Vec<f64>>,
 }
 
-/// Runs `setup`, sending every sample to the log group and the CSV columns `wanted`, keeping
-/// the channels `keep`. A failure closes the CSV and returns the error with the time reached.
+/// Runs `setup`, sending every sample to the log group and the CSV columns `wanted` (after the
+/// value `lead` if given), keeping the channels `keep`. A failure returns the error with the
+/// time reached.
 pub(crate) fn stream(
     setup: &DqqSetup,
     log: &mut McapLog,
@@ -136,6 +137,7 @@ pub(crate) fn stream(
     csv: &mut TimeHistoryCsv,
     wanted: &[usize],
     keep: &[usize],
+    lead: Option<f64>,
 ) -> Result<Streamed, (DqqError, f64)> {
     let mut times = Vec::new();
     let mut kept: Vec<Vec<f64>> = vec![Vec::new(); keep.len()];
@@ -145,6 +147,7 @@ pub(crate) fn stream(
         reached = t;
         grouped.log(log, t, row).map_err(|e| e.to_string())?;
         picked.clear();
+        picked.extend(lead);
         picked.extend(wanted.iter().map(|&i| row[i]));
         csv.write(t, &picked).map_err(|e| e.to_string())?;
         times.push(t);
@@ -226,7 +229,15 @@ impl ScenarioRunner for Dqq {
             .map(|(i, _)| i)
             .collect();
         let keep: Vec<usize> = dqq_cols.iter().chain(&lever_cols).copied().collect();
-        let streamed = match stream(&setup, &mut log, &mut grouped, &mut csv, &wanted, &keep) {
+        let streamed = match stream(
+            &setup,
+            &mut log,
+            &mut grouped,
+            &mut csv,
+            &wanted,
+            &keep,
+            None,
+        ) {
             Ok(s) => s,
             Err((e, reached)) => {
                 let err = run_error(e);

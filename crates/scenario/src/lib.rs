@@ -70,6 +70,7 @@
 pub mod batch;
 pub mod dqq;
 mod error;
+pub mod leak;
 pub mod loading;
 pub mod params;
 pub mod perf;

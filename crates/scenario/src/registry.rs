@@ -130,6 +130,11 @@ impl Registry {
         r.register_benchmark(crate::synthetic::benchmark());
         r.register(crate::loading::Loading);
         r.register(crate::dqq::Dqq);
+        r.register(crate::leak::Leak);
+        r.set_default_study(DefaultStudy {
+            batch_file: PathBuf::from("crates/scenario/batches/default_study.toml"),
+            out_dir: PathBuf::from("results/default_study"),
+        });
         let vehicle = "the full-car model (crates/vehicle assembling multibody, wheel/rail and pneumatic circuit)";
         r.plan(
             "dqq",

@@ -16,6 +16,7 @@ pub mod contact;
 pub mod dqq;
 pub mod equilibrium;
 mod error;
+pub mod leak;
 pub mod loading;
 pub mod modes;
 pub mod secondary;
