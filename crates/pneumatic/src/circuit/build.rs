@@ -658,6 +658,13 @@ impl Circuit {
     /// Validates `spec` and compiles it. `file` names the source in error messages.
     pub fn compile(spec: &CircuitSpec, file: &str) -> Result<Circuit, BuildError> {
         let ctx = Ctx { file };
+        let expanded;
+        let spec = if spec.double_acting_cylinders.is_empty() {
+            spec
+        } else {
+            expanded = super::double_acting::expand(spec, &ctx)?;
+            &expanded
+        };
         let gas = Gas {
             gamma: ctx.check("gas", "gamma", spec.gas.gamma, spec.gas.gamma > 1.0, "> 1")?,
             gas_constant_j_per_kg_k: ctx.positive(
@@ -1468,7 +1475,34 @@ impl Circuit {
                 chamber: ci,
                 z_input: 2 * k,
                 zdot_input: 2 * k + 1,
+                hydraulic: None,
             });
+        }
+        // Hydraulic system (§4.5.1): unknowns after the air unknowns, ports after the bellows.
+        let mut hydraulic = match &spec.hydraulic {
+            Some(h) => Some(crate::hydraulic::compile::compile(
+                h,
+                &ctx,
+                &ambient,
+                &|n| graph.index.contains_key(n) || seen.contains_key(n),
+                var_kinds.len(),
+            )?),
+            None => None,
+        };
+        if let Some(h) = hydraulic.as_mut() {
+            var_kinds.extend_from_slice(&h.var_kinds);
+            unknown_names.extend(h.unknown_names.iter().cloned());
+            let first_input = input_names.len();
+            input_names.extend(h.assign_inputs(first_input));
+            for (k, name) in h.port_names().enumerate() {
+                ports.push(BellowsPort {
+                    name: name.to_string(),
+                    chamber: usize::MAX,
+                    z_input: first_input + 2 * k,
+                    zdot_input: first_input + 2 * k + 1,
+                    hydraulic: Some(k),
+                });
+            }
         }
         let lever_base = input_names.len();
         for l in &levers {
@@ -1506,8 +1540,14 @@ impl Circuit {
             pattern: Vec::new(),
             log_channels: Vec::new(),
             log_sources: Vec::new(),
+            hydraulic,
         };
         circuit.pattern = super::pattern::entries(&circuit);
+        if let Some(h) = &circuit.hydraulic {
+            circuit.pattern.extend(h.pattern_entries());
+            circuit.pattern.sort_unstable();
+            circuit.pattern.dedup();
+        }
         super::log::channels(&mut circuit);
         Ok(circuit)
     }

@@ -138,8 +138,17 @@ impl Circuit {
                 pipe.initial_state(&self.gas, end(e.a), end(e.b), &mut y[*first..*first + len]);
             }
         }
+        if let Some(h) = &self.hydraulic {
+            h.static_state(inputs, y)?;
+        }
         self.update_modes(y, inputs, ws);
-        self.rhs(0.0, y, inputs, ws, yp)
+        self.rhs(0.0, y, inputs, ws, yp)?;
+        for (ypi, k) in yp.iter_mut().zip(&self.var_kinds) {
+            if !k.is_differential() {
+                *ypi = 0.0;
+            }
+        }
+        Ok(())
     }
 
     /// Residual of the circuit's rows, r = y' − f(t, y, inputs). Slices are the circuit's own
@@ -154,13 +163,16 @@ impl Circuit {
         r: &mut [f64],
     ) -> Result<(), EvalError> {
         self.rhs(t, y, inputs, ws, r)?;
-        for (ri, ypi) in r.iter_mut().zip(yp) {
-            *ri = ypi - *ri;
+        // differential rows r = y' − f; the algebraic rows (hydraulic junctions) r = −g
+        for ((ri, ypi), k) in r.iter_mut().zip(yp).zip(&self.var_kinds) {
+            *ri = if k.is_differential() { ypi - *ri } else { -*ri };
         }
         Ok(())
     }
 
-    /// Right-hand side f of dy/dt = f(t, y, inputs) (every circuit unknown is differential).
+    /// Right-hand side f of dy/dt = f(t, y, inputs) for the differential unknowns; for the
+    /// algebraic unknowns (hydraulic junction pressures) the constraint value g, zero on the
+    /// solution.
     pub fn rhs(
         &self,
         _t: f64,
@@ -358,6 +370,10 @@ impl Circuit {
                 f[i] = qdot;
             }
         }
+        // 4. Hydraulic system (§4.5.1): its differential rates and junction rows g.
+        if let Some(h) = &self.hydraulic {
+            h.rhs(y, inputs, f)?;
+        }
         Ok(())
     }
 
@@ -365,6 +381,9 @@ impl Circuit {
     /// the circuit unknowns `y` and the inputs.
     pub fn bellows_force(&self, bellows: usize, y: &[f64], inputs: &[f64]) -> BellowsForce {
         let port = &self.bellows[bellows];
+        if let (Some(k), Some(h)) = (port.hydraulic, &self.hydraulic) {
+            return h.port_force(k, y, inputs);
+        }
         let c = &self.chambers[port.chamber];
         let z = inputs[port.z_input];
         let (v, dv) = c.geometry.volume(z);

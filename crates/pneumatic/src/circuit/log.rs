@@ -104,6 +104,11 @@ pub(crate) fn channels(c: &mut Circuit) {
     add("air.stored_kg".into(), "kg", LogSource::StoredMass);
     add("air.supplied_kg".into(), "kg", LogSource::Supplied);
     add("air.exhausted_kg".into(), "kg", LogSource::Exhausted);
+    if let Some(h) = &c.hydraulic {
+        for (i, (name, unit)) in h.log_channels().enumerate() {
+            add(name.to_string(), unit, LogSource::Hydraulic(i));
+        }
+    }
     c.log_channels = ch;
     c.log_sources = src;
 }
@@ -144,10 +149,15 @@ impl Circuit {
                 LogSource::BellowsForce(b) => self.bellows_force(b, y, inputs).force_n,
                 LogSource::BellowsVolume(b) => {
                     let port = &self.bellows[b];
-                    self.chambers[port.chamber]
-                        .geometry
-                        .volume(inputs[port.z_input])
-                        .0
+                    match (port.hydraulic, &self.hydraulic) {
+                        (Some(k), Some(h)) => h.port_volume(k, inputs),
+                        _ => {
+                            self.chambers[port.chamber]
+                                .geometry
+                                .volume(inputs[port.z_input])
+                                .0
+                        }
+                    }
                 }
                 LogSource::FlowA(i) => ws.flow_a[i],
                 LogSource::FlowB(i) => ws.flow_b[i],
@@ -166,6 +176,11 @@ impl Circuit {
                 LogSource::StoredMass => self.stored_mass_kg(y),
                 LogSource::Supplied => self.air_supplied_kg(y),
                 LogSource::Exhausted => self.air_exhausted_kg(y),
+                LogSource::Hydraulic(i) => self
+                    .hydraulic
+                    .as_ref()
+                    .map(|h| h.log_value(i, y, inputs))
+                    .unwrap_or(f64::NAN),
             };
         }
         Ok(())

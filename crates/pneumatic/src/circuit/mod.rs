@@ -3,27 +3,33 @@
 //!
 //! # Contract with the assembler of a larger DAE
 //!
-//! - **Unknowns.** [`Circuit::n_unknowns`] unknowns with kinds [`Circuit::var_kinds`] (all
-//!   differential: chamber mass and internal energy, wall temperatures, differential pipe flows,
-//!   pipe cells and faces, air-accounting masses). Place them anywhere as one contiguous block
-//!   and pass the block's slices of y, y', r to the circuit.
+//! - **Unknowns.** [`Circuit::n_unknowns`] unknowns with kinds [`Circuit::var_kinds`]
+//!   (differential: chamber mass and internal energy, wall temperatures, differential pipe
+//!   flows, pipe cells and faces, air-accounting masses, and for a hydraulic system its oil
+//!   masses, accumulator gas volumes and line flows; index-1 algebraic: the pressures of
+//!   hydraulic junctions). Place them anywhere as one contiguous block and pass the block's
+//!   slices of y, y', r to the circuit.
 //! - **Inputs.** [`Circuit::n_inputs`] values supplied by the mechanics at every evaluation:
-//!   for moving chamber k (bellows, cylinder chamber) its displacement z at
-//!   [`Circuit::bellows_z_input`] and velocity ż at [`Circuit::bellows_zdot_input`]; then one
-//!   lever displacement per lever name ([`Circuit::lever_input`]).
-//! - **Rows.** [`Circuit::residual`] fills the block's rows r = y' − f(t, y, inputs).
+//!   for moving chamber k (bellows, cylinder chamber, oil chamber of a hydraulic cylinder) its
+//!   displacement z at [`Circuit::bellows_z_input`] and velocity ż at
+//!   [`Circuit::bellows_zdot_input`]; then one lever displacement per lever name
+//!   ([`Circuit::lever_input`]).
+//! - **Rows.** [`Circuit::residual`] fills the block's rows r = y' − f(t, y, inputs) for the
+//!   differential unknowns and r = −g(t, y, inputs) for the algebraic ones.
 //! - **Pattern.** [`Circuit::pattern_entries`] lists (row, [`Column`]) pairs; a
 //!   [`Column::Input`] must be mapped to every global unknown that input depends on
 //!   ([`Circuit::add_to_pattern`] does this).
 //! - **Outputs.** [`Circuit::bellows_force`] gives F = A_e(z)(p − p_a) (Eq. 2.2) with its
-//!   derivatives; the force depends on z and on one circuit unknown (the chamber's internal
-//!   energy).
+//!   derivatives; the force depends on z and on one circuit unknown
+//!   ([`Circuit::bellows_force_unknown`]: an air chamber's internal energy, an oil chamber's
+//!   oil mass).
 //! - **Events.** [`Circuit::num_roots`], [`Circuit::roots`], [`Circuit::handle_roots`],
 //!   [`Circuit::update_modes`]: valve dead bands and set points as root functions and mode flags
 //!   in the [`CircuitWorkspace`].
 //! - **Logs.** [`Circuit::log_channels`], [`Circuit::log_values`].
 
 pub(crate) mod build;
+pub mod double_acting;
 mod eval;
 mod log;
 mod model;
@@ -122,9 +128,26 @@ impl Circuit {
         self.bellows[b].zdot_input
     }
 
-    /// Chamber index of moving chamber `b` (for [`Circuit::chamber_pressure`]).
+    /// Chamber index of moving chamber `b` (for [`Circuit::chamber_pressure`]); `usize::MAX`
+    /// for an oil chamber of the hydraulic system, which is not an air chamber.
     pub fn bellows_chamber(&self, b: usize) -> usize {
         self.bellows[b].chamber
+    }
+
+    /// Local unknown the force of moving chamber `b` depends on (besides its z): the internal
+    /// energy of an air chamber, the oil mass of an oil chamber.
+    pub fn bellows_force_unknown(&self, b: usize) -> usize {
+        let port = &self.bellows[b];
+        match (port.hydraulic, &self.hydraulic) {
+            (Some(k), Some(h)) => h.port_force_unknown(k),
+            _ => self.chambers[port.chamber].energy,
+        }
+    }
+
+    /// The hydraulic system, when the circuit has one (its accessors take the circuit's block
+    /// of unknowns and inputs).
+    pub fn hydraulic(&self) -> Option<&crate::hydraulic::HydraulicNetwork> {
+        self.hydraulic.as_ref()
     }
 
     /// Lever names, in input order.
@@ -179,6 +202,9 @@ impl Circuit {
             .iter()
             .enumerate()
             .map(|(i, name)| {
+                if let Some(h) = self.hydraulic.as_ref().filter(|h| i >= h.first_unknown()) {
+                    return h.unknown_scale(i, y0);
+                }
                 let flow = name.ends_with("mass_flow_kg_per_s");
                 let account = name.ends_with("supplied_kg") || name.ends_with("exhausted_kg");
                 let energy_account = name.ends_with("work_j") || name.ends_with("heat_lost_j");

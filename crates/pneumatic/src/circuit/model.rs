@@ -78,9 +78,12 @@ pub(crate) struct Chamber {
 #[derive(Clone, Debug, PartialEq)]
 pub(crate) struct BellowsPort {
     pub name: String,
+    /// Air chamber index (`usize::MAX` for an oil chamber of the hydraulic system).
     pub chamber: usize,
     pub z_input: usize,
     pub zdot_input: usize,
+    /// Port index in the hydraulic system, for an oil chamber.
+    pub hydraulic: Option<usize>,
 }
 
 /// Density used by an incompressible law.
@@ -231,12 +234,17 @@ pub(crate) enum LogSource {
     BellowsVolume(usize),
     FlowA(usize),
     FlowB(usize),
-    CellPressure { element: usize, cell: usize },
+    CellPressure {
+        element: usize,
+        cell: usize,
+    },
     Open(usize),
     Unknown(usize),
     StoredMass,
     Supplied,
     Exhausted,
+    /// Log channel of the hydraulic system.
+    Hydraulic(usize),
 }
 
 /// A compiled pneumatic circuit (see the crate documentation for the contract).
@@ -258,4 +266,6 @@ pub struct Circuit {
     pub(crate) pattern: Vec<(usize, Column)>,
     pub(crate) log_channels: Vec<LogChannel>,
     pub(crate) log_sources: Vec<LogSource>,
+    /// Hydraulic system (H2), its unknowns after the air unknowns.
+    pub(crate) hydraulic: Option<crate::hydraulic::HydraulicNetwork>,
 }

@@ -87,6 +87,12 @@ pub struct CircuitSpec {
     /// Check valves.
     #[serde(default, rename = "check_valve")]
     pub check_valves: Vec<CheckValveSpec>,
+    /// Double-acting pneumatic cylinders, each expanded into two cylinder chambers (§4.5.2).
+    #[serde(default, rename = "double_acting_cylinder")]
+    pub double_acting_cylinders: Vec<super::double_acting::DoubleActingCylinderSpec>,
+    /// Hydraulic system (oil chambers, accumulators, lines, junctions; §4.5.1).
+    #[serde(default)]
+    pub hydraulic: Option<crate::hydraulic::spec::HydraulicSpec>,
 }
 
 /// Atmosphere p_a, T_a.
