@@ -74,3 +74,63 @@ remove = true
     assert!(e.contains("extends"), "{e}");
     std::fs::remove_dir_all(&dir).ok();
 }
+
+#[test]
+fn a_list_of_bases_merges_in_order_and_a_cycle_names_the_chain() {
+    let dir = std::env::temp_dir().join(format!("pneumetro-extends-list-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("parts")).unwrap();
+    let body = |name: &str, mass: f64| {
+        format!(
+            "[[body]]\nname = \"{name}\"\nmass_kg = {mass}\ninertia_kg_m2 = [1.0, 1.0, 1.0]\njoint = {{ type = \"track\" }}\n"
+        )
+    };
+    std::fs::write(
+        dir.join("base.toml"),
+        format!("name = \"base\"\n{}", body("a", 10.0)),
+    )
+    .unwrap();
+    // the second base overrides the first; the file overrides both
+    std::fs::write(
+        dir.join("parts/heavier.toml"),
+        body("a", 30.0) + &body("b", 2.0),
+    )
+    .unwrap();
+    std::fs::write(
+        dir.join("variant.toml"),
+        format!(
+            "extends = [\"base.toml\", \"parts/heavier.toml\"]\nname = \"variant\"\n{}",
+            body("b", 3.0)
+        ),
+    )
+    .unwrap();
+    let spec = VehicleSpec::from_file(&dir.join("variant.toml")).unwrap();
+    let masses: Vec<(&str, f64)> = spec
+        .bodies
+        .iter()
+        .map(|b| (b.name.as_str(), b.mass_kg))
+        .collect();
+    assert_eq!(masses, [("a", 30.0), ("b", 3.0)]);
+    assert_eq!(spec.name, "variant");
+    // a → b → a is a cycle: the error names the field and both files
+    std::fs::write(dir.join("cycle_a.toml"), "extends = \"cycle_b.toml\"\n").unwrap();
+    std::fs::write(dir.join("cycle_b.toml"), "extends = \"cycle_a.toml\"\n").unwrap();
+    let e = VehicleSpec::from_file(&dir.join("cycle_a.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("extends") && e.contains("cycle") && e.contains("cycle_b.toml"),
+        "{e}"
+    );
+    // an empty list and a non-string entry are refused
+    std::fs::write(dir.join("empty.toml"), "extends = []\n").unwrap();
+    let e = VehicleSpec::from_file(&dir.join("empty.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("extends"), "{e}");
+    std::fs::write(dir.join("number.toml"), "extends = [1]\n").unwrap();
+    let e = VehicleSpec::from_file(&dir.join("number.toml"))
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("extends") && e.contains("file path"), "{e}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -5,6 +5,11 @@
 //! Static equilibrium: chambers joined by orifices and pipes form groups at a common pressure;
 //! each group holding a bellows gets its pressure as a free parameter, fixed by its levelling
 //! valves' levers being centred (or, without a valve, by its bellows sitting at nominal height).
+//! A closed group without bellows and levelling valve (the cylinders and accumulators of a
+//! pneumatic H2 circuit) keeps the air of its fill and sits at the pressure that air has at the
+//! equilibrium's strokes and the ambient temperature; a hydraulic system sits at its static state
+//! (`Circuit::initial_state`). Vehicle air springs are matched with every moving chamber of the
+//! circuit (bellows, cylinder chambers, oil chambers).
 
 use super::{EquilibriumCondition, EquilibriumParameter, PortState, Secondary, SecondaryColumn};
 use crate::{Vehicle, VehicleError};
@@ -37,6 +42,10 @@ struct Group {
     chambers: Vec<usize>,
     condition: EquilibriumCondition,
     initial_pa: f64,
+    /// A closed group of cylinder chambers and tanks (no bellows, no levelling valve, e.g. an
+    /// H2 circuit): its air mass is the file's fill (initial pressures at z = 0), not a free
+    /// parameter; at equilibrium it sits at one pressure at the ambient temperature.
+    sealed: bool,
 }
 
 /// The circuit attached to a vehicle's ports.
@@ -64,9 +73,13 @@ impl PneumaticSecondary {
         let (mut spec, circuit_file) = match (&entry.circuit_file, &entry.circuit) {
             (Some(f), None) => {
                 let path = vehicle.folder.join(f);
-                let spec = CircuitSpec::from_file(&path).map_err(|e| {
-                    VehicleError::invalid(file, "pneumatic, field circuit_file", e.to_string())
-                })?;
+                let spec: CircuitSpec = crate::spec::read_with_extends(&path)
+                    .map_err(|e| e.to_string())
+                    .and_then(|t| {
+                        t.try_into()
+                            .map_err(|e: toml::de::Error| format!("{}: {e}", path.display()))
+                    })
+                    .map_err(|e| VehicleError::invalid(file, "pneumatic, field circuit_file", e))?;
                 (spec, path.display().to_string())
             }
             (None, Some(t)) => {
@@ -91,12 +104,16 @@ impl PneumaticSecondary {
                     format!("{h} must be finite and ≥ 0"),
                 ));
             }
+            let heat = if h == 0.0 {
+                HeatTransferSpec::Adiabatic
+            } else {
+                HeatTransferSpec::Newton { h_w_per_k: h }
+            };
             for c in &mut spec.chambers {
-                c.heat_transfer = Some(if h == 0.0 {
-                    HeatTransferSpec::Adiabatic
-                } else {
-                    HeatTransferSpec::Newton { h_w_per_k: h }
-                });
+                c.heat_transfer = Some(heat);
+            }
+            for c in &mut spec.double_acting_cylinders {
+                c.heat_transfer = Some(heat);
             }
         }
         let circuit = Circuit::compile(&spec, &circuit_file)
@@ -145,7 +162,7 @@ impl PneumaticSecondary {
         }
         let force_unknown = bellows
             .iter()
-            .map(|&b| circuit.chamber_unknowns(circuit.bellows_chamber(b)).1)
+            .map(|&b| circuit.bellows_force_unknown(b))
             .collect();
         let groups = groups(&circuit, &spec, vehicle, &bellows);
         Ok(Self {
@@ -245,6 +262,12 @@ fn groups(
             .collect();
         levers.sort_unstable();
         levers.dedup();
+        let has_bellows = names.iter().any(|n| {
+            spec.chambers.iter().any(|c| {
+                c.name == *n && c.kind == pneumetro_pneumatic::circuit::spec::ChamberKind::Bellows
+            })
+        });
+        let sealed = levers.is_empty() && !has_bellows;
         let condition = if levers.is_empty() {
             EquilibriumCondition::PortsNominal(ports)
         } else {
@@ -258,6 +281,7 @@ fn groups(
             chambers,
             condition,
             initial_pa: circuit.ambient().pressure_pa + 0.6 * share / 0.13,
+            sealed,
         });
     }
     out
@@ -348,6 +372,7 @@ impl Secondary for PneumaticSecondary {
     fn equilibrium_parameters(&self) -> Vec<EquilibriumParameter> {
         self.groups
             .iter()
+            .filter(|g| !g.sealed)
             .map(|g| EquilibriumParameter {
                 name: format!("{}.pressure_pa", g.name),
                 scale: 1e5,
@@ -369,7 +394,41 @@ impl Secondary for PneumaticSecondary {
             .initial_state(&ws.inputs, &mut ws.circuit, y, &mut yp)?;
         let gas = self.circuit.gas();
         let t_a = self.circuit.ambient().temperature_k;
-        for (g, &pg) in self.groups.iter().zip(p) {
+        // sealed groups: the fill's air mass (the file's state at z = 0) at one pressure
+        let mut fill: Vec<f64> = Vec::new();
+        if self.groups.iter().any(|g| g.sealed) {
+            let zero = vec![0.0; ws.inputs.len()];
+            let mut y0 = vec![0.0; y.len()];
+            let mut yp0 = vec![0.0; y.len()];
+            let mut cws = self.circuit.workspace();
+            self.circuit
+                .initial_state(&zero, &mut cws, &mut y0, &mut yp0)?;
+            fill = y0;
+        }
+        let volume = |c: usize, y: &mut [f64], inputs: &[f64]| {
+            let (_, u) = self.circuit.chamber_unknowns(c);
+            let keep = y[u];
+            y[u] = 1.0;
+            let v = (gas.gamma - 1.0) / self.circuit.chamber_pressure(c, y, inputs);
+            y[u] = keep;
+            v
+        };
+        for g in self.groups.iter().filter(|g| g.sealed) {
+            let mass: f64 = g
+                .chambers
+                .iter()
+                .map(|&c| fill[self.circuit.chamber_unknowns(c).0])
+                .sum();
+            let v_total: f64 = g.chambers.iter().map(|&c| volume(c, y, &ws.inputs)).sum();
+            let pg = mass * gas.gas_constant_j_per_kg_k * t_a / v_total;
+            for &c in &g.chambers {
+                let (m, u) = self.circuit.chamber_unknowns(c);
+                let v = volume(c, y, &ws.inputs);
+                y[m] = pg * v / (gas.gas_constant_j_per_kg_k * t_a);
+                y[u] = pg * v / (gas.gamma - 1.0);
+            }
+        }
+        for (g, &pg) in self.groups.iter().filter(|g| !g.sealed).zip(p) {
             if !(pg.is_finite() && pg > 0.0) {
                 return Err(EvalError::Recoverable(format!(
                     "group `{}`: pressure {pg} Pa",

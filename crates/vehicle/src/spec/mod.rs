@@ -5,26 +5,30 @@
 //! anti-roll bars refer to points as `"body.point"` (or `"body"` for the body origin). The
 //! secondary suspension is a set of air springs (force ports) and levers (probes) that a
 //! pneumatic circuit connects to; without a circuit, air springs may be linear springs.
-//! A file may start with `extends = "other.toml"`: the other file is read first and this one
-//! is merged over it (tables recursively, arrays of named tables by `name`).
+//! A file may start with `extends = "other.toml"` (or a list of files): the others are read
+//! first and this one is merged over them (tables recursively, arrays of named tables by
+//! `name`); see [`read_with_extends`]. Circuit files named by `[pneumatic] circuit_file` are
+//! read the same way.
 //!
 //! Units are SI and in the field names. Frames: x forward, y left, z up; each body's joint
 //! places its frame; with `type = "track"` the body moves with 6 dof relative to its own track
 //! frame at the vehicle abscissa plus `offset_m`.
 
 mod entries;
+mod include;
 mod merge;
 
 pub use entries::*;
+pub use include::{MAX_EXTENDS_DEPTH, read_with_extends};
 pub use merge::merge_tables;
 
 use crate::VehicleError;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 impl VehicleSpec {
     /// Reads a vehicle file, resolving `extends` chains (relative to each file's folder).
     pub fn from_file(path: &Path) -> Result<VehicleSpec, VehicleError> {
-        let table = read_merged(path, 0)?;
+        let table = read_with_extends(path)?;
         let file = path.display().to_string();
         let mut spec: VehicleSpec =
             table
@@ -60,35 +64,4 @@ impl VehicleSpec {
         spec.folder = folder.to_path_buf();
         Ok(spec)
     }
-}
-
-fn read_merged(path: &Path, depth: usize) -> Result<toml::Table, VehicleError> {
-    let file = path.display().to_string();
-    if depth > 8 {
-        return Err(VehicleError::invalid(
-            &file,
-            "field extends",
-            "more than 8 nested `extends` (a cycle?)",
-        ));
-    }
-    let text = std::fs::read_to_string(path).map_err(|e| VehicleError::Io {
-        file: file.clone(),
-        message: e.to_string(),
-    })?;
-    let mut table: toml::Table =
-        text.parse()
-            .map_err(|e: toml::de::Error| VehicleError::Parse {
-                file: file.clone(),
-                message: e.to_string(),
-            })?;
-    let Some(base) = table.remove("extends") else {
-        return Ok(table);
-    };
-    let base = base.as_str().ok_or_else(|| {
-        VehicleError::invalid(&file, "field extends", "must be a file path string")
-    })?;
-    let base_path: PathBuf = path.parent().unwrap_or(Path::new(".")).join(base);
-    let mut merged = read_merged(&base_path, depth + 1)?;
-    merge_tables(&mut merged, table).map_err(|m| VehicleError::invalid(&file, "extends", m))?;
-    Ok(merged)
 }
