@@ -151,7 +151,8 @@ impl Circuit {
         Ok(())
     }
 
-    /// Residual of the circuit's rows, r = y' − f(t, y, inputs). Slices are the circuit's own
+    /// Residual of the circuit's rows, r = y' − f(t, y, inputs) for differential unknowns and
+    /// r = −g for the algebraic ones (hydraulic junction constraints). Slices are the circuit's own
     /// block (length [`Circuit::n_unknowns`]) and its inputs (length [`Circuit::n_inputs`]).
     pub fn residual(
         &self,
