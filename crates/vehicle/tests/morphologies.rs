@@ -8,7 +8,9 @@
 //! circuit at its equilibrium (a quasi-static roll of the ports: adiabatic closed gas for the
 //! pneumatic H2, the hydraulic system's static state for the hydraulic one); the whole cars
 //! are compared through their carbody roll mode (linearised DAE) against a hand formula of the
-//! secondary roll stiffness in series with the primary, as in tests/modes.rs.
+//! secondary roll stiffness in series with the primary, as in tests/modes.rs. Through the BDF,
+//! each equilibrium is a steady state of the monolithic DAE, and a roll kick shows the H2 cars
+//! stiffer and better damped in roll than the four-point car (§4.5.3).
 
 use pneumetro_pneumatic::h2::{hydraulic_h2_roll_stiffness, pneumatic_h2_roll_stiffness};
 use pneumetro_vehicle::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
@@ -516,4 +518,117 @@ fn roll_modes_of_the_cars_without_valves_follow_their_roll_stiffness() {
     let three = freq["metro_three_point_front.toml"];
     assert!((three / freq["metro_three_point_rear.toml"] - 1.0).abs() < 1e-3);
     assert!(three < freq["metro_no_valves.toml"] && three < freq["metro_two_point_no_valves.toml"]);
+}
+
+#[test]
+fn every_morphology_rests_at_its_equilibrium_in_the_monolithic_dae() {
+    // The equilibrium of each car is a steady state of the whole DAE (mechanics, air, oil,
+    // hydraulic junction constraints) through the project's BDF: 2 s without excitation.
+    use pneumetro_dae::{Bdf, SolverOptions, Tolerance};
+    use pneumetro_vehicle::loading::absolute_tolerances;
+    for file in [
+        "metro_no_valves.toml",
+        "metro_diff_valve_to_atmosphere.toml",
+        "metro_two_point.toml",
+        "metro_three_point_front.toml",
+        "metro_pneumatic_h2.toml",
+        "metro_hydraulic_h2.toml",
+        "metro_pipe_ch2.toml",
+        "metro_pipe_ch3.toml",
+    ] {
+        let dae = car(file, None);
+        let eq = equilibrium(&dae, file);
+        let rtol = 1e-6;
+        let atol = absolute_tolerances(&dae, &eq.y, rtol);
+        let mut solver = Bdf::new(
+            &dae,
+            SolverOptions::with_tolerances(rtol, Tolerance::PerComponent(atol)),
+        )
+        .unwrap();
+        solver.init(0.0, &eq.y, &eq.yp).unwrap();
+        dae.init_modes(0.0, &eq.y, solver.workspace_mut()).unwrap();
+        solver
+            .solve_to(2.0)
+            .unwrap_or_else(|e| panic!("{file}: {e}"));
+        let nv = dae.vehicle().model.nv();
+        let drift = (0..nv)
+            .map(|k| (solver.y()[k] - eq.y[k]).abs())
+            .fold(0.0, f64::max);
+        println!(
+            "{file}: max |q(2 s) − q_eq| = {drift:.2e}; {}",
+            solver.stats()
+        );
+        assert!(drift < 1e-7, "{file}: drift {drift}");
+    }
+}
+
+#[test]
+fn a_roll_kick_is_resisted_as_the_roll_stiffness_of_each_morphology_says() {
+    // Carbody given a roll rate of 0.02 rad/s at its equilibrium, 3 s of free motion, adiabatic
+    // (h_eq = 0). The first roll peak scales as φ̇₀/ω_roll: the H2 cars, designed to match the
+    // two-point car's 132 kN·m bars (§4.4.3, §4.5.1–4.5.2), roll less than the four-point car
+    // without valves (the dead band of their centre valves is not reached: a roll moves the
+    // traverse centre by nothing), the three-point car more (§4.4.2); every motion decays.
+    // (The anti-roll bar's rods are constraints: a kick of the carbody alone is not a
+    // consistent initial state for the two-point car, hence not here.) The H2 lines damp the
+    // roll: the remaining amplitude after 2 s relative to the first peak is smaller.
+    use pneumetro_dae::{Bdf, SolverOptions, Tolerance};
+    use pneumetro_vehicle::loading::absolute_tolerances;
+    let mut peaks = std::collections::HashMap::new();
+    let mut decay = std::collections::HashMap::new();
+    for file in [
+        "metro_no_valves.toml",
+        "metro_three_point_front.toml",
+        "metro_pneumatic_h2.toml",
+        "metro_hydraulic_h2.toml",
+    ] {
+        let dae = car(file, Some(0.0));
+        let eq = equilibrium(&dae, file);
+        let names = dae.unknown_names();
+        let rx = names.iter().position(|n| n == "carbody.rx").unwrap();
+        let rate = names.iter().position(|n| n == "carbody.rx.rate").unwrap();
+        let mut y0 = eq.y.clone();
+        let mut yp0 = eq.yp.clone();
+        y0[rate] = 0.02;
+        yp0[rx] = 0.02;
+        let rtol = 1e-6;
+        let atol = absolute_tolerances(&dae, &y0, rtol);
+        let mut solver = Bdf::new(
+            &dae,
+            SolverOptions::with_tolerances(rtol, Tolerance::PerComponent(atol)),
+        )
+        .unwrap();
+        solver.init(0.0, &y0, &yp0).unwrap();
+        dae.init_modes(0.0, &y0, solver.workspace_mut()).unwrap();
+        let (mut peak, mut late) = (0.0f64, 0.0f64);
+        for k in 1..=300 {
+            let t = k as f64 * 0.01;
+            solver
+                .solve_to(t)
+                .unwrap_or_else(|e| panic!("{file} at {t} s: {e}"));
+            let phi = (solver.y()[rx] - eq.y[rx]).abs();
+            peak = peak.max(phi);
+            if t > 2.0 {
+                late = late.max(phi);
+            }
+        }
+        println!(
+            "{file}: first-second peak roll {:.3} mrad, after 2 s {:.3} mrad; {}",
+            peak * 1e3,
+            late * 1e3,
+            solver.stats()
+        );
+        assert!(late < peak, "{file}: the roll does not decay");
+        peaks.insert(file, peak);
+        decay.insert(file, late / peak);
+    }
+    // §4.5.3: "the oscillations are more rapidly damped with the H2 configurations, especially
+    // with the hydraulic version"
+    assert!(decay["metro_pneumatic_h2.toml"] < decay["metro_no_valves.toml"]);
+    assert!(decay["metro_hydraulic_h2.toml"] < decay["metro_pneumatic_h2.toml"]);
+    let four = peaks["metro_no_valves.toml"];
+    for stiff in ["metro_pneumatic_h2.toml", "metro_hydraulic_h2.toml"] {
+        assert!(peaks[stiff] < four, "{stiff}: {} vs {four}", peaks[stiff]);
+    }
+    assert!(peaks["metro_three_point_front.toml"] > four);
 }
