@@ -297,3 +297,42 @@ fn valve_zones_follow_the_lever() {
     c.rhs(0.0, &y, &inputs, &mut ws, &mut f).unwrap();
     assert_eq!(ws.element_flow(e), 0.0);
 }
+
+/// Helpers for equilibrium searches: a chamber set to (p, T) reads back (p, T); pipes settle
+/// between their ends.
+#[test]
+fn chamber_state_and_settled_pipes() {
+    let c = Circuit::from_toml_str(FULL_CIRCUIT, "full.toml").unwrap();
+    let mut rng = Rng(5);
+    let (mut y, inputs, mut ws) = perturbed_state(&c, &mut rng);
+    let tl = c.chamber_index("tank_l").unwrap();
+    let tm = c.chamber_index("tank_m").unwrap();
+    c.set_chamber_state(tl, 5.0e5, 300.0, &inputs, &mut y);
+    c.set_chamber_state(tm, 4.0e5, 290.0, &inputs, &mut y);
+    assert!((c.chamber_pressure(tl, &y, &inputs) / 5.0e5 - 1.0).abs() < 1e-14);
+    assert!((c.chamber_temperature(tl, &y) - 300.0).abs() < 1e-10);
+    let b = c.bellows_index("bellows_l").unwrap();
+    let v = c.chamber_volume_m3(c.bellows_chamber(b), &inputs);
+    assert!((v - (14.9e-3 + 0.135 * inputs[c.bellows_z_input(b)])).abs() < 1e-15);
+    c.settle_pipes(&mut y, &inputs);
+    let mut logs = vec![0.0; c.log_channels().len()];
+    c.log_values(0.0, &y, &inputs, &mut ws, &mut logs).unwrap();
+    let cell = |k: usize| {
+        logs[c
+            .log_channel_index(&format!("pipe_m.cell{k}.pressure_pa"))
+            .unwrap()]
+    };
+    // 5 cells between 5 bar and 4 bar: centres at 0.1, 0.3, … of the length.
+    for k in 0..5 {
+        let expected = 5.0e5 - 1.0e5 * (k as f64 + 0.5) / 5.0;
+        assert!(
+            (cell(k) / expected - 1.0).abs() < 1e-12,
+            "cell {k}: {}",
+            cell(k)
+        );
+    }
+    assert_eq!(
+        logs[c.log_channel_index("pipe_m.mass_flow_a_kg_per_s").unwrap()],
+        0.0
+    );
+}

@@ -396,6 +396,56 @@ impl Circuit {
         (self.gas.gamma - 1.0) * y[c.energy] / c.geometry.volume(z).0
     }
 
+    /// Volume of chamber `chamber` at the inputs' displacement [m³].
+    pub fn chamber_volume_m3(&self, chamber: usize, inputs: &[f64]) -> f64 {
+        let c = &self.chambers[chamber];
+        let z = c
+            .bellows
+            .map(|b| inputs[self.bellows[b].z_input])
+            .unwrap_or(0.0);
+        c.geometry.volume(z).0
+    }
+
+    /// Writes the mass and internal energy of chamber `chamber` into `y` so that it holds air at
+    /// `pressure_pa` and `temperature_k` at the inputs' displacement (equilibrium searches).
+    pub fn set_chamber_state(
+        &self,
+        chamber: usize,
+        pressure_pa: f64,
+        temperature_k: f64,
+        inputs: &[f64],
+        y: &mut [f64],
+    ) {
+        let c = &self.chambers[chamber];
+        let m =
+            self.gas.density(pressure_pa, temperature_k) * self.chamber_volume_m3(chamber, inputs);
+        y[c.mass] = m;
+        y[c.energy] = m * self.gas.cv() * temperature_k;
+    }
+
+    /// Puts the air of every discretised pipe at rest, with pressure and temperature interpolated
+    /// between the current states of its end nodes (after [`Circuit::set_chamber_state`]).
+    pub fn settle_pipes(&self, y: &mut [f64], inputs: &[f64]) {
+        let end = |n: usize, y: &[f64]| match self.nodes[n].kind {
+            NodeKind::Chamber(c) => (
+                self.chamber_pressure(c, y, inputs),
+                self.chamber_temperature(c, y),
+            ),
+            NodeKind::Boundary {
+                pressure_pa,
+                temperature_k,
+                ..
+            } => (pressure_pa, temperature_k),
+        };
+        for e in &self.elements {
+            if let Law::Discretised { pipe, first, .. } = &e.law {
+                let (a, b) = (end(e.a, y), end(e.b, y));
+                let len = pipe.unknowns();
+                pipe.initial_state(&self.gas, a, b, &mut y[*first..*first + len]);
+            }
+        }
+    }
+
     /// Temperature of chamber `chamber` [K].
     pub fn chamber_temperature(&self, chamber: usize, y: &[f64]) -> f64 {
         let c = &self.chambers[chamber];
