@@ -22,8 +22,11 @@ Inputs:
   --frequencies F         Hz: a comma-separated list, or START:STOP:COUNT log-spaced
   --line NAME             line configuration of the rig file (e.g. long, short of the chapter-3 bench)
 Outputs (in --out DIR): dynamic_stiffness.csv (model, amplitude_m, frequency_hz,
-kdyn_n_per_m, phase_deg, damping_coefficient), dwell_details.csv and SVG plots of K_dyn, phase
-and damping vs frequency; time histories (CSV, SVG) for step and quasi-static tests."
+kdyn_n_per_m, phase_deg, damping_coefficient), with K_dyn and the phase from the first harmonic
+of the steady periods and the damping coefficient D_z in N·s/m from the area of the force–
+displacement ellipse (thesis Fig. 2.2); dwell_details.csv (convergence, simulated and wall time,
+integrator work) and SVG plots of K_dyn, phase and damping vs frequency; time histories (CSV,
+SVG) for step and quasi-static tests."
 )]
 pub struct Args {
     /// Rig TOML file

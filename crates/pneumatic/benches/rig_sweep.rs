@@ -7,6 +7,7 @@
 //!
 //!     cargo bench -p pneumetro-pneumatic --bench rig_sweep
 //!     cargo bench -p pneumetro-pneumatic --bench rig_sweep --features ida
+//!     cargo bench -p pneumetro-pneumatic --bench rig_sweep -- discretised   (only these models)
 
 use std::path::PathBuf;
 use std::time::Instant;
@@ -37,6 +38,11 @@ fn main() {
     let mut lumped_worst = f64::INFINITY;
     let mut cases: Vec<(RigModel, f64)> = RigModel::ALL.iter().map(|&m| (m, 1e-6)).collect();
     cases.push((RigModel::Discretised, 1e-5));
+    let only: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| !a.starts_with('-'))
+        .collect();
+    cases.retain(|(m, _)| only.is_empty() || only.iter().any(|o| o == m.name()));
     for (model, rtol) in cases {
         let solve = SolveSettings {
             rtol,

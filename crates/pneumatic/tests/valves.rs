@@ -60,34 +60,9 @@ fn run(switching: &str) -> (History, Arc<Circuit>) {
         points: vec![(0.01, 2.0), (0.0, 1.0), (-0.016, 2.0), (0.0, 1.0)],
         speed_m_per_s: 0.01,
     };
-    let system = RigSystem::new(Plant::circuit(c.clone()), Motion::Hold, vec![])
-        .with_lever_motion(lever.clone());
-    let mut r = RigRun::start(system, &SolveSettings::default(), 0.05, "valves").unwrap();
-    let n = c.n_unknowns();
-    let mut time_s = Vec::new();
-    let mut rows = Vec::new();
-    let mut ws = c.workspace();
-    let mut logs = vec![0.0; c.log_channels().len()];
-    for k in 0..=120 {
-        let t = 0.1 * k as f64;
-        if k > 0 {
-            r.advance_to(t).unwrap();
-        }
-        let mut inputs = vec![0.0; c.n_inputs()];
-        inputs[c.lever_input("lever").unwrap()] = lever.eval(t).0;
-        c.update_modes(&r.solver.y()[..n], &inputs, &mut ws);
-        c.log_values(t, &r.solver.y()[..n], &inputs, &mut ws, &mut logs)
-            .unwrap();
-        time_s.push(t);
-        rows.push(logs.clone());
-    }
-    let h = History {
-        channels: c.log_channels().iter().map(|l| l.name.clone()).collect(),
-        time_s,
-        rows,
-        stats: r.stats(),
-        wall_s: 0.0,
-    };
+    let system =
+        RigSystem::new(Plant::circuit(c.clone()), Motion::Hold, vec![]).with_lever_motion(lever);
+    let h = system_history(system, 12.0, 0.1, &SolveSettings::default(), true).unwrap();
     (h, c)
 }
 

@@ -45,13 +45,24 @@ pub fn time_history(
     solve: &SolveSettings,
     circuit_logs: bool,
 ) -> Result<History, RigError> {
+    let system = RigSystem::new(plant.clone(), motion, extensions.to_vec());
+    system_history(system, t_end_s, dt_out_s, solve, circuit_logs)
+}
+
+/// [`time_history`] of a prepared system (e.g. with a lever motion).
+pub fn system_history(
+    system: RigSystem,
+    t_end_s: f64,
+    dt_out_s: f64,
+    solve: &SolveSettings,
+    circuit_logs: bool,
+) -> Result<History, RigError> {
     if !(t_end_s > 0.0 && dt_out_s > 0.0 && t_end_s.is_finite()) {
         return Err(RigError::Usage(format!(
             "time history: duration {t_end_s} s and output step {dt_out_s} s must be > 0"
         )));
     }
     let wall = Instant::now();
-    let system = RigSystem::new(plant.clone(), motion, extensions.to_vec());
     let mut channels: Vec<String> = OUTPUTS.iter().map(|s| s.to_string()).collect();
     let circuit = system.circuit().cloned();
     if circuit_logs && let Some(c) = &circuit {
@@ -62,10 +73,13 @@ pub fn time_history(
     let mut time_s = Vec::with_capacity(n + 1);
     let mut rows = Vec::with_capacity(n + 1);
     let mut out = vec![0.0; OUTPUTS.len()];
-    let mut log_ws = circuit.as_ref().map(|c| c.workspace());
     let mut inputs = circuit
         .as_ref()
         .map(|c| vec![0.0; c.n_inputs()])
+        .unwrap_or_default();
+    let mut logs = circuit
+        .as_ref()
+        .map(|c| vec![0.0; c.log_channels().len()])
         .unwrap_or_default();
     for k in 0..=n {
         let t = (k as f64 * dt_out_s).min(t_end_s);
@@ -74,17 +88,21 @@ pub fn time_history(
         }
         run.outputs(&mut out)?;
         let mut row = out.clone();
-        if circuit_logs && let (Some(c), Some(ws)) = (&circuit, log_ws.as_mut()) {
-            let (z, zdot) = run.solver.dae().motion().eval(t);
-            inputs[c.bellows_z_input(0)] = z;
-            inputs[c.bellows_zdot_input(0)] = zdot;
-            let mut logs = vec![0.0; c.log_channels().len()];
-            c.log_values(t, &run.solver.y()[..c.n_unknowns()], &inputs, ws, &mut logs)
+        if circuit_logs && let Some(c) = &circuit {
+            run.solver.dae().circuit_inputs(t, &mut inputs);
+            let y = run.solver.y()[..c.n_unknowns()].to_vec();
+            let Some(ws) = run.output_workspace().circuit_mut() else {
+                return Err(RigError::Model {
+                    context: "time history".into(),
+                    message: "the rig workspace has no circuit workspace".into(),
+                });
+            };
+            c.log_values(t, &y, &inputs, ws, &mut logs)
                 .map_err(|e| RigError::Model {
                     context: "time history".into(),
                     message: e.to_string(),
                 })?;
-            row.extend(logs);
+            row.extend_from_slice(&logs);
         }
         time_s.push(t);
         rows.push(row);

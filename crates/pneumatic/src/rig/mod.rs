@@ -20,7 +20,7 @@ pub use command::{RigCommand, RigReport, RigTest, parse_amplitudes, parse_models
 pub use dwell::{DwellPoint, DwellSettings, parse_frequencies, sine_dwell};
 pub use extension::{MaxwellBranch, RigExtension, RigSignals};
 pub use harmonic::{Harmonic, analyse};
-pub use history::{History, time_history};
+pub use history::{History, system_history, time_history};
 pub use model::RigModel;
 pub use motion::Motion;
 pub use solve::{RigError, RigRun, SolveSettings};

@@ -129,6 +129,8 @@ impl RigRun {
             output_ws,
             context,
         } = self;
+        // Valve modes follow the integrator's (they change at events).
+        output_ws.clone_from(solver.workspace());
         solver
             .dae()
             .outputs(solver.t(), solver.y(), output_ws, out)
@@ -136,6 +138,11 @@ impl RigRun {
                 context: context.clone(),
                 message: e.to_string(),
             })
+    }
+
+    /// The workspace of the last [`RigRun::outputs`] call (modes and flows at the output time).
+    pub fn output_workspace(&mut self) -> &mut RigWorkspace {
+        &mut self.output_ws
     }
 
     /// Work counters.

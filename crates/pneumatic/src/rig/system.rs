@@ -87,6 +87,11 @@ impl RigWorkspace {
     pub fn circuit(&self) -> Option<&CircuitWorkspace> {
         self.circuit.as_ref()
     }
+
+    /// Mutable access to the circuit's workspace.
+    pub fn circuit_mut(&mut self) -> Option<&mut CircuitWorkspace> {
+        self.circuit.as_mut()
+    }
 }
 
 impl RigSystem {
@@ -168,8 +173,14 @@ impl RigSystem {
         self
     }
 
-    /// Sets the circuit inputs at time t: bellows 0 from the motion, the levers from the lever
-    /// motion, the other moving chambers at rest.
+    /// The circuit inputs at time t (bellows 0 from the motion, the levers from the lever motion,
+    /// the other moving chambers at rest); no effect without a circuit.
+    pub fn circuit_inputs(&self, t: f64, inputs: &mut [f64]) {
+        if let Plant::Circuit { circuit, .. } = &self.plant {
+            self.set_inputs(circuit, t, inputs);
+        }
+    }
+
     fn set_inputs(&self, circuit: &Circuit, t: f64, inputs: &mut [f64]) {
         let (z, zdot) = self.motion.eval(t);
         inputs[circuit.bellows_z_input(0)] = z;
