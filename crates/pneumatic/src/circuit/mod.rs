@@ -10,23 +10,29 @@
 //! # Contract with the assembler of a larger DAE
 //!
 //! - **Unknowns.** [`Circuit::n_unknowns`] unknowns with kinds [`Circuit::var_kinds`] and names
-//!   [`Circuit::unknown_names`] (all differential today: chamber mass M and internal energy U,
-//!   wall temperatures, differential pipe flows, pipe cells and faces, air-accounting masses).
-//!   Place them anywhere as one contiguous block at `offset` and pass the block's slices of
-//!   y, y', r. Absolute tolerances: [`Circuit::unknown_scales`] gives a typical magnitude of
-//!   each unknown (atol_i = rtol · scale_i works well).
+//!   [`Circuit::unknown_names`] (differential: chamber mass M and internal energy U, wall
+//!   temperatures, differential pipe flows, pipe cells and faces, air-accounting masses, and for
+//!   a hydraulic system its oil masses, accumulator gas volumes and line flows; index-1
+//!   algebraic: the pressures of hydraulic junctions). Place them anywhere as one contiguous
+//!   block at `offset` and pass the block's slices of y, y', r. Absolute tolerances:
+//!   [`Circuit::unknown_scales`] gives a typical magnitude of each unknown (atol_i = rtol ·
+//!   scale_i works well).
 //! - **Inputs.** [`Circuit::n_inputs`] values supplied by the mechanics at every evaluation:
-//!   for moving chamber b (bellows, cylinder chamber) its displacement z [m] at
-//!   [`Circuit::bellows_z_input`] and velocity ż [m/s] at [`Circuit::bellows_zdot_input`]
-//!   (z positive when the upper plate moves up, §2.1); then one lever displacement [m] per
-//!   lever name ([`Circuit::lever_input`]; positive = air spring crushed = admission).
-//! - **Rows.** [`Circuit::residual`] fills the block's rows r = y' − f(t, y, inputs); it does
-//!   not allocate. [`Circuit::initial_state`] gives a consistent (y, y') at rest.
+//!   for moving chamber b (bellows, cylinder chamber, oil chamber of a hydraulic cylinder) its
+//!   displacement z [m] at [`Circuit::bellows_z_input`] and velocity ż [m/s] at
+//!   [`Circuit::bellows_zdot_input`] (z positive when the upper plate moves up, §2.1); then one
+//!   lever displacement [m] per lever name ([`Circuit::lever_input`]; positive = air spring
+//!   crushed = admission).
+//! - **Rows.** [`Circuit::residual`] fills the block's rows r = y' − f(t, y, inputs) for the
+//!   differential unknowns and r = −g(t, y, inputs) for the algebraic ones; it does not
+//!   allocate. [`Circuit::initial_state`] gives a consistent (y, y') at rest.
 //! - **Pattern.** [`Circuit::pattern_entries`] lists (row, [`Column`]) pairs, union over every
 //!   valve mode; a [`Column::Input`] must be mapped to every global unknown that input depends
 //!   on. [`Circuit::add_to_pattern`] does both with an offset and a map of inputs to columns.
 //! - **Outputs.** [`Circuit::bellows_force`] gives F = A_e(z)(p − p_a) (Eq. 2.2) with ∂F/∂z and
-//!   ∂F/∂U; the force depends on z and on one circuit unknown, the chamber's internal energy.
+//!   the derivative with respect to the one circuit unknown it depends on
+//!   ([`Circuit::bellows_force_unknown`]: an air chamber's internal energy, an oil chamber's
+//!   oil mass).
 //! - **Events.** Valve dead bands and set points are zones with root functions
 //!   ([`Circuit::num_roots`], [`Circuit::roots`]); [`Circuit::handle_roots`] applies the fired
 //!   roots to the mode flags of the [`CircuitWorkspace`] and says whether to restart the BDF.
@@ -41,6 +47,7 @@
 //!   exhausted to round-off).
 
 pub(crate) mod build;
+pub mod double_acting;
 mod eval;
 mod log;
 mod model;
@@ -139,9 +146,26 @@ impl Circuit {
         self.bellows[b].zdot_input
     }
 
-    /// Chamber index of moving chamber `b` (for [`Circuit::chamber_pressure`]).
+    /// Chamber index of moving chamber `b` (for [`Circuit::chamber_pressure`]); `usize::MAX`
+    /// for an oil chamber of the hydraulic system, which is not an air chamber.
     pub fn bellows_chamber(&self, b: usize) -> usize {
         self.bellows[b].chamber
+    }
+
+    /// Local unknown the force of moving chamber `b` depends on (besides its z): the internal
+    /// energy of an air chamber, the oil mass of an oil chamber.
+    pub fn bellows_force_unknown(&self, b: usize) -> usize {
+        let port = &self.bellows[b];
+        match (port.hydraulic, &self.hydraulic) {
+            (Some(k), Some(h)) => h.port_force_unknown(k),
+            _ => self.chambers[port.chamber].energy,
+        }
+    }
+
+    /// The hydraulic system, when the circuit has one (its accessors take the circuit's block
+    /// of unknowns and inputs).
+    pub fn hydraulic(&self) -> Option<&crate::hydraulic::HydraulicNetwork> {
+        self.hydraulic.as_ref()
     }
 
     /// Lever names, in input order.
@@ -203,6 +227,9 @@ impl Circuit {
             .iter()
             .enumerate()
             .map(|(i, name)| {
+                if let Some(h) = self.hydraulic.as_ref().filter(|h| i >= h.first_unknown()) {
+                    return h.unknown_scale(i, y0);
+                }
                 let flow = name.ends_with("mass_flow_kg_per_s");
                 let account = name.ends_with("supplied_kg") || name.ends_with("exhausted_kg");
                 let energy_account = name.ends_with("work_j") || name.ends_with("heat_lost_j");
