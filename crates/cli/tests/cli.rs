@@ -162,7 +162,7 @@ fn every_subcommand_explains_inputs_outputs_and_units() {
 #[test]
 fn commands_without_their_physics_say_so_and_exit_with_1() {
     let dir = scratch("not-available");
-    for args in [vec!["batch"], vec!["run", "curve", "--out", "o"]] {
+    for args in [vec!["batch"], vec!["run", "compare", "--out", "o"]] {
         let o = pneumetro(&dir, &args);
         assert_eq!(code(&o), 1, "{args:?}");
         let e = stderr(&o);

@@ -68,6 +68,8 @@
 //! benchmark until the physics scenarios register theirs.
 
 pub mod batch;
+pub mod comfort;
+pub mod curve;
 mod error;
 pub mod loading;
 pub mod params;

@@ -129,6 +129,8 @@ impl Registry {
         r.register(crate::synthetic::Synthetic);
         r.register_benchmark(crate::synthetic::benchmark());
         r.register(crate::loading::Loading);
+        r.register(crate::curve::Curve);
+        r.register(crate::comfort::Comfort);
         let vehicle = "the full-car model (crates/vehicle assembling multibody, wheel/rail and pneumatic circuit)";
         r.plan(
             "dqq",

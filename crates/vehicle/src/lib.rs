@@ -9,16 +9,21 @@
 //! - [`modes`]: linearisation about equilibrium and eigenvalues.
 //! - [`contact`]: how a wheel/rail contact model plugs in.
 //! - [`loading`]: the loading/unloading in station scenario (thesis §4.2.3).
+//! - [`track_run`]: the car running along a track with wheel/rail contact; [`curve`] (thesis
+//!   §4.2.2) and [`comfort_run`] (§4.2.4) build on it.
 
 pub mod assembly;
 pub mod build;
+pub mod comfort_run;
 pub mod contact;
+pub mod curve;
 pub mod equilibrium;
 mod error;
 pub mod loading;
 pub mod modes;
 pub mod secondary;
 pub mod spec;
+pub mod track_run;
 
 pub use assembly::VehicleDae;
 pub use build::{AirSpringPort, BuildOptions, LeverPort, ModelExtension, Sensor, Vehicle};

@@ -1,0 +1,194 @@
+//! `comfort`: the comfort test (thesis §4.2.4; results §4.3.3 and §4.5.4, Tables 4.5 and 4.8).
+//! The physics lives in `pneumetro_vehicle::comfort_run`; the ISO 2631-1 evaluation in
+//! `pneumetro_comfort`. This file declares the parameters and writes the files of a run: the
+//! MCAP log of every channel, a CSV of the floor accelerations, the comfort report
+//! (`comfort.md`, `comfort.json`, weighted-PSD plots) and `summary.json` with the Wk-weighted
+//! r.m.s. of the vertical floor acceleration at the carbody centre and above each bogie and the
+//! Wd-weighted lateral one at the centre.
+
+use crate::curve::{FRICTION, RunFiles, run_error, totals, track_run};
+use crate::error::RunError;
+use crate::params::{ParamDefault, ParameterSpec, known};
+use crate::registry::{ScenarioRunner, VehicleUse};
+use crate::run::{OutputDir, ResolvedRun};
+use pneumetro_comfort::report::{MeasuringPoint, ReportOptions, write_comfort_report};
+use pneumetro_output::Summary;
+use pneumetro_track::Track;
+use pneumetro_vehicle::VehicleSpec;
+use pneumetro_vehicle::comfort_run::{ComfortRunScenario, ComfortRunSetup};
+use pneumetro_vehicle::track_run::TrackRunError;
+use std::sync::Arc;
+
+/// The comfort scenario.
+pub struct Comfort;
+
+/// The thesis comfort track (tracks/thesis_comfort_ore_low.toml), used when no `track` is given.
+const THESIS_COMFORT_TRACK: &str = include_str!("../../../tracks/thesis_comfort_ore_low.toml");
+
+const WARM_UP: ParameterSpec = ParameterSpec::number(
+    "warm_up_s",
+    "s",
+    "start of the comfort evaluation (fade-in of the irregularities and start transient)",
+    0.0,
+    1e3,
+)
+.with_default(ParamDefault::Number(5.0));
+
+/// The floor sensors of the reference car and the names of their summary entries.
+const POINTS: [(&str, &str); 3] = [
+    ("floor_centre", "centre"),
+    ("floor_front", "front"),
+    ("floor_rear", "rear"),
+];
+
+/// The track with the irregularity seed replaced by `seed` (if given).
+fn seeded_track(run: &ResolvedRun) -> Result<Arc<Track>, RunError> {
+    let bad = |m: String| RunError::Input(crate::InputError::invalid(None, "track", m));
+    let (text, origin) = match run.file("track") {
+        Ok(f) => (
+            std::fs::read_to_string(&f.path)
+                .map_err(|e| bad(format!("{}: {e}", f.path.display())))?,
+            f.path.display().to_string(),
+        ),
+        Err(_) => (
+            THESIS_COMFORT_TRACK.to_string(),
+            "built-in comfort track".into(),
+        ),
+    };
+    let Some(seed) = run.optional_number("seed") else {
+        return Track::from_toml_str(&text)
+            .map(Arc::new)
+            .map_err(|e| bad(format!("{origin}: {e}")));
+    };
+    let mut table: toml::Table = text.parse().map_err(|e| bad(format!("{origin}: {e}")))?;
+    let irr = table
+        .get_mut("irregularities")
+        .and_then(|v| v.as_table_mut())
+        .ok_or_else(|| {
+            bad(format!(
+                "{origin}: `seed` given but the track has no [irregularities]"
+            ))
+        })?;
+    irr.insert("seed".into(), toml::Value::Integer(seed as i64));
+    Track::from_toml_str(&table.to_string())
+        .map(Arc::new)
+        .map_err(|e| bad(format!("{origin}: {e}")))
+}
+
+impl ScenarioRunner for Comfort {
+    fn name(&self) -> &'static str {
+        "comfort"
+    }
+    fn description(&self) -> &'static str {
+        "comfort test (thesis §4.2.4): straight track with vertical and cross-level irregularities (ORE B176 low), ISO 2631-1 Wk/Wd-weighted r.m.s. floor accelerations"
+    }
+    fn vehicle(&self) -> VehicleUse {
+        VehicleUse::Required
+    }
+    fn parameters(&self) -> Vec<ParameterSpec> {
+        vec![
+            known::SPEED_M_PER_S.with_default(ParamDefault::Number(20.0)),
+            known::HEAT_TRANSFER_W_PER_K.with_default(ParamDefault::Number(10.0)),
+            known::T_END_S.with_default(ParamDefault::Number(105.0)),
+            WARM_UP,
+            known::LOG_INTERVAL_S.with_default(ParamDefault::Number(0.005)),
+            known::RTOL.with_default(ParamDefault::Number(1e-4)),
+            known::SEED.with_default(ParamDefault::Optional),
+            known::TRACK.with_default(ParamDefault::Optional),
+            FRICTION,
+        ]
+    }
+    fn run(&self, run: &ResolvedRun, out: &OutputDir) -> Result<Summary, RunError> {
+        let vehicle = run.vehicle_file()?;
+        let spec = VehicleSpec::from_file(&vehicle.path)
+            .map_err(|e| run_error(TrackRunError::Vehicle(e)))?;
+        let interval = run.number("log_interval_s")?;
+        if interval > 0.005 + 1e-12 {
+            return Err(RunError::Input(crate::InputError::invalid(
+                None,
+                "log_interval_s",
+                format!(
+                    "{interval} s: the ISO 2631-1 weightings need samples at 200 Hz or more (log_interval_s ≤ 0.005 s)"
+                ),
+            )));
+        }
+        let sc = ComfortRunScenario {
+            run: track_run(run, seeded_track(run)?)?,
+            warm_up_s: run.number("warm_up_s")?,
+        };
+        let setup = ComfortRunSetup::new(&spec, &sc).map_err(run_error)?;
+        let mut files = RunFiles::create(run, out, &setup.run, "comfort test", &|n| {
+            n.starts_with("floor") || n.starts_with("carbody.")
+        })?;
+        let result = setup.run(&mut |t, row| files.sample(t, row));
+        let (series, res) = match result {
+            Ok(r) => r,
+            Err(e) => return Err(files.fail(e, Summary::new())),
+        };
+        files.finish(sc.run.t_end_s, &res.stats)?;
+        let g = spec.gravity_m_per_s2;
+        let dynamic: Vec<(String, [Vec<f64>; 3])> = series
+            .iter()
+            .map(|s| {
+                let [x, y, z] = &s.xyz_m_per_s2;
+                (
+                    s.name.clone(),
+                    [x.clone(), y.clone(), z.iter().map(|a| a - g).collect()],
+                )
+            })
+            .collect();
+        let points: Vec<MeasuringPoint> = dynamic
+            .iter()
+            .map(|(name, [x, y, z])| MeasuringPoint {
+                name,
+                sample_rate_hz: 1.0 / sc.run.output_interval_s,
+                x_m_s2: x,
+                y_m_s2: y,
+                z_m_s2: z,
+            })
+            .collect();
+        let mut options = ReportOptions {
+            title: format!(
+                "Ride comfort, {} at {} m/s (thesis §4.2.4)",
+                spec.name, sc.run.speed_m_per_s
+            ),
+            ..ReportOptions::default()
+        };
+        options.evaluation.warm_up_s = sc.warm_up_s;
+        let report = write_comfort_report(&points, out.path(), &options).map_err(|e| {
+            RunError::Input(crate::InputError::invalid(
+                None,
+                "comfort report",
+                e.to_string(),
+            ))
+        })?;
+        let mut s = Summary::new();
+        let a_w = |point: &str, axis: usize| {
+            report
+                .points
+                .iter()
+                .find(|p| p.name == point)
+                .and_then(|p| p.axes.get(axis))
+                .map(|a| a.metrics.a_w_m_s2)
+        };
+        for (sensor, key) in POINTS {
+            if let Some(v) = a_w(sensor, 2) {
+                s.set(&format!("aw_z_{key}_m_per_s2"), v);
+            }
+        }
+        if let Some(v) = a_w("floor_centre", 1) {
+            s.set("aw_y_centre_m_per_s2", v);
+        }
+        for p in &report.points {
+            s.set(&format!("av_{}_m_per_s2", p.name), p.a_v_m_s2);
+        }
+        s.set(
+            "air_balance_error_kg",
+            (res.air_stored_kg[1] - res.air_stored_kg[0])
+                - (res.air_injected_kg - res.air_exhausted_kg),
+        );
+        s.set("air_injected_kg", res.air_injected_kg);
+        s.set_solver(totals(&res.stats, sc.run.t_end_s));
+        Ok(s)
+    }
+}

@@ -1,0 +1,563 @@
+//! The car running along a track at constant speed (thesis §4.2.2 curve passing and §4.2.4
+//! comfort test): the full vehicle DAE with its pneumatic circuit and the S1002/60E1 wheel/rail
+//! contact (constraint normal contact, multipliers = wheel loads Q; creep forces of the chosen
+//! law), started from the static equilibrium of the same car standing at the start abscissa
+//! with its wheelsets spinning at V/r₀.
+//!
+//! Reported per sample: carbody lateral, vertical and roll motion relative to its track frame,
+//! bellows displacements and valve levers, per wheel Q, Y and Y/Q, the specific force measured
+//! by each floor sensor in carbody axes, and every channel of the circuit log (pressures, valve
+//! flows, air supplied, exhausted and stored).
+
+use crate::contact::WheelRailContact;
+use crate::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
+use crate::secondary::{PneumaticOptions, PneumaticSecondary, PortState, Secondary};
+use crate::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
+use pneumetro_dae::{Bdf, Dae, SolverOptions, SolverStats, Tolerance};
+use pneumetro_multibody::track::Progression;
+use pneumetro_multibody::{body_accelerations, crba, force_element_outputs, point_acceleration};
+use pneumetro_track::Track;
+use pneumetro_wheelrail::contact::{ContactSettings, WheelsetContactModel};
+use pneumetro_wheelrail::{
+    CreepLaw, Fastsim, TractionBound, WheelsetGeometry, WheelsetGeometrySpec,
+};
+use std::sync::Arc;
+use std::time::Instant;
+
+pub use crate::loading::SampleSink;
+
+/// Parameters of a run along a track (SI).
+#[derive(Clone, Debug)]
+pub struct TrackRunScenario {
+    /// The track (alignment, irregularities).
+    pub track: Arc<Track>,
+    /// Constant speed, m/s (> 0).
+    pub speed_m_per_s: f64,
+    /// Track abscissa of the vehicle reference point (carbody centre) at t = 0, m.
+    pub start_m: f64,
+    /// End of the run, s.
+    pub t_end_s: f64,
+    /// h_eq of every chamber, W/K (None: the circuit file's values).
+    pub heat_transfer_w_per_k: Option<f64>,
+    /// Keep the levelling and safety valves of the circuit (false: the circuit without them,
+    /// as for Fig. 4.11).
+    pub valves: bool,
+    /// Creep-force law of the wheel/rail contact.
+    pub creep_law: CreepLaw,
+    /// Coefficient of friction.
+    pub friction: f64,
+    /// Sampling interval of the results, s.
+    pub output_interval_s: f64,
+    /// Relative tolerance of the integrator.
+    pub rtol: f64,
+    /// Absolute tolerance of the mechanical coordinates and velocities (m, rad, m/s, rad/s).
+    pub atol_mechanics: f64,
+}
+
+impl TrackRunScenario {
+    /// Defaults on `track`: FASTSIM 10 × 10 with the elliptic traction bound, μ = 0.3,
+    /// rtol 1e-4, atol 1e-6, samples every 0.01 s, valves connected, the circuit file's h_eq.
+    pub fn new(track: Arc<Track>, speed_m_per_s: f64, t_end_s: f64) -> Self {
+        Self {
+            track,
+            speed_m_per_s,
+            start_m: 0.0,
+            t_end_s,
+            heat_transfer_w_per_k: None,
+            valves: true,
+            creep_law: fastsim(),
+            friction: 0.3,
+            output_interval_s: 0.01,
+            rtol: 1e-4,
+            atol_mechanics: 1e-6,
+        }
+    }
+
+    fn check(&self) -> Result<(), String> {
+        let pos = [
+            ("speed_m_per_s", self.speed_m_per_s),
+            ("t_end_s", self.t_end_s),
+            ("output_interval_s", self.output_interval_s),
+            ("rtol", self.rtol),
+            ("atol_mechanics", self.atol_mechanics),
+            ("friction", self.friction),
+        ];
+        for (n, v) in pos {
+            if !(v.is_finite() && v > 0.0) {
+                return Err(format!("{n} = {v} must be finite and > 0"));
+            }
+        }
+        if !self.start_m.is_finite() {
+            return Err(format!("start_m = {} must be finite", self.start_m));
+        }
+        Ok(())
+    }
+}
+
+/// FASTSIM with a 10 × 10 grid and the elliptic traction bound.
+pub fn fastsim() -> CreepLaw {
+    CreepLaw::Fastsim(
+        Fastsim::new(10, 10, TractionBound::Elliptic).expect("10 × 10 is a valid FASTSIM grid"),
+    )
+}
+
+/// Why a run along a track failed.
+#[derive(Debug, thiserror::Error)]
+pub enum TrackRunError {
+    /// The vehicle description is invalid.
+    #[error(transparent)]
+    Vehicle(#[from] VehicleError),
+    /// A parameter is out of range.
+    #[error("track run: {0}")]
+    Parameter(String),
+    /// The equilibrium did not converge.
+    #[error(transparent)]
+    Equilibrium(#[from] crate::equilibrium::EquilibriumError),
+    /// The integration failed at time `t`.
+    #[error("integration failed at t = {t:.6} s: {message}")]
+    Solver {
+        /// Time reached, s.
+        t: f64,
+        /// Solver message.
+        message: String,
+    },
+}
+
+/// The vehicle file with the levelling and safety valves removed from its circuit (thesis
+/// Fig. 4.11: "levelling and safety valves are disconnected"); the circuit is inlined.
+pub fn without_valves(spec: &VehicleSpec) -> Result<VehicleSpec, TrackRunError> {
+    let file = spec.file.clone();
+    let entry = spec.pneumatic.as_ref().ok_or_else(|| {
+        VehicleError::invalid(&file, "pneumatic", "the vehicle has no [pneumatic] section")
+    })?;
+    let mut table = match (&entry.circuit_file, &entry.circuit) {
+        (Some(f), None) => {
+            let path = spec.folder.join(f);
+            let text = std::fs::read_to_string(&path).map_err(|e| {
+                VehicleError::invalid(
+                    &file,
+                    "pneumatic, field circuit_file",
+                    format!("{}: {e}", path.display()),
+                )
+            })?;
+            text.parse::<toml::Table>().map_err(|e| {
+                VehicleError::invalid(
+                    &file,
+                    "pneumatic, field circuit_file",
+                    format!("{}: {e}", path.display()),
+                )
+            })?
+        }
+        (None, Some(t)) => t.clone(),
+        _ => {
+            return Err(VehicleError::invalid(
+                &file,
+                "pneumatic",
+                "give exactly one of circuit_file and circuit",
+            )
+            .into());
+        }
+    };
+    table.remove("levelling_valve");
+    table.remove("safety_valve");
+    let mut out = spec.clone();
+    out.pneumatic = Some(crate::spec::PneumaticEntry {
+        circuit_file: None,
+        circuit: Some(table),
+    });
+    Ok(out)
+}
+
+/// S1002 wheels of the vehicle's nominal radius on 60E1 rails inclined 1:40.
+fn geometry(spec: &VehicleSpec) -> Result<Arc<WheelsetGeometry>, TrackRunError> {
+    let radius = spec
+        .wheelsets
+        .first()
+        .map(|w| w.wheel_radius_m)
+        .ok_or_else(|| {
+            VehicleError::invalid(&spec.file, "wheelset", "a running car needs wheelsets")
+        })?;
+    let g = WheelsetGeometry::build(&WheelsetGeometrySpec::s1002_60e1(radius))
+        .map_err(|e| TrackRunError::Parameter(format!("wheel/rail geometry: {e}")))?;
+    Ok(Arc::new(g))
+}
+
+fn build(
+    spec: &VehicleSpec,
+    sc: &TrackRunScenario,
+    geometry: &Arc<WheelsetGeometry>,
+    speed: f64,
+) -> Result<VehicleDae<PneumaticSecondary>, TrackRunError> {
+    let settings = ContactSettings {
+        creep_law: sc.creep_law.clone(),
+        friction: sc.friction,
+        ..ContactSettings::default()
+    };
+    let model = WheelsetContactModel::new(geometry.clone(), settings)
+        .map_err(|e| TrackRunError::Parameter(format!("wheel/rail contact: {e}")))?;
+    let contact = WheelRailContact {
+        model: Arc::new(model),
+        rails: sc.track.clone(),
+    };
+    let vehicle = Vehicle::build(
+        spec,
+        &BuildOptions {
+            track: sc.track.clone(),
+            progression: Progression::uniform(sc.start_m, speed),
+            contact: Some(Arc::new(contact)),
+            ..Default::default()
+        },
+    )?;
+    let sec = PneumaticSecondary::from_vehicle(
+        &vehicle,
+        &PneumaticOptions {
+            heat_transfer_w_per_k: sc.heat_transfer_w_per_k,
+        },
+    )?;
+    Ok(VehicleDae::new(vehicle, sec))
+}
+
+/// Indices of the reported quantities in the state or the force-element outputs.
+#[derive(Clone, Debug, Default)]
+struct Probes {
+    /// Carbody y, z, roll coordinates, then wheelset y and yaw (indices into q).
+    carbody: Vec<usize>,
+    /// Per wheel (output index of Q, of Y).
+    wheels: Vec<(usize, usize)>,
+    /// Sensor indices of the vehicle.
+    sensors: usize,
+}
+
+/// A prepared run: the model, its starting state and the channels it reports.
+pub struct TrackRunSetup {
+    dae: VehicleDae<PneumaticSecondary>,
+    scenario: TrackRunScenario,
+    equilibrium: Equilibrium,
+    y0: Vec<f64>,
+    yp0: Vec<f64>,
+    channels: Vec<(String, String)>,
+    probes: Probes,
+}
+
+/// Summary quantities of a run.
+#[derive(Clone, Debug)]
+pub struct TrackRunResult {
+    /// Air supplied by the levelling valves, kg.
+    pub air_injected_kg: f64,
+    /// Air exhausted, kg.
+    pub air_exhausted_kg: f64,
+    /// Air stored at the start and at the end, kg.
+    pub air_stored_kg: [f64; 2],
+    /// Solver counters.
+    pub stats: SolverStats,
+    /// Wall time of the integration (set-up excluded), s.
+    pub wall_time_s: f64,
+}
+
+impl TrackRunSetup {
+    /// Builds the running and the standing models, solves the standing car's static
+    /// equilibrium and sets the wheelsets spinning.
+    pub fn new(spec: &VehicleSpec, sc: &TrackRunScenario) -> Result<Self, TrackRunError> {
+        sc.check().map_err(TrackRunError::Parameter)?;
+        let spec = if sc.valves {
+            spec.clone()
+        } else {
+            without_valves(spec)?
+        };
+        let geometry = geometry(&spec)?;
+        let rolling_radius_m = geometry.rigid_contact(0.0).left.rolling_radius_m;
+        let dae = build(&spec, sc, &geometry, sc.speed_m_per_s)?;
+        let rest = build(&spec, sc, &geometry, 0.0)?;
+        let equilibrium = solve_equilibrium(&rest, &EquilibriumOptions::default())?;
+        let (y0, yp0) = rolling_state(&dae, &equilibrium, sc.speed_m_per_s / rolling_radius_m)?;
+        let vehicle = dae.vehicle();
+        let model = &vehicle.model;
+        let tree = model.tree();
+        let mut channels: Vec<(String, String)> = Vec::new();
+        let mut probes = Probes::default();
+        let cb = tree.body(tree.id("carbody").ok_or_else(|| {
+            TrackRunError::Parameter("the vehicle has no body named `carbody`".into())
+        })?);
+        if cb.nv == 6 {
+            probes.carbody = vec![
+                cb.v_offset + 1,
+                cb.v_offset + 2,
+                cb.v_offset + 3,
+                cb.v_offset + 5,
+            ];
+            for (n, u) in [
+                ("y_m", "m"),
+                ("z_m", "m"),
+                ("roll_rad", "rad"),
+                ("yaw_rad", "rad"),
+            ] {
+                channels.push((format!("carbody.{n}"), u.into()));
+            }
+        }
+        let bogies: Vec<_> = tree
+            .bodies()
+            .iter()
+            .filter(|b| b.name.starts_with("bogie") && b.nv == 6)
+            .collect();
+        let wheelsets = vehicle.wheelsets.iter().map(|w| tree.body(w.body));
+        for body in bogies.into_iter().chain(wheelsets) {
+            for (c, n, u) in [(".y", "y_m", "m"), (".rz", "yaw_rad", "rad")] {
+                let k = (0..model.nv()).find(|&k| {
+                    let name = tree.coordinate_name(k);
+                    name.starts_with(&body.name) && name.ends_with(c)
+                });
+                if let Some(k) = k {
+                    probes.carbody.push(k);
+                    channels.push((format!("{}.{n}", body.name), u.into()));
+                }
+            }
+        }
+        for a in &vehicle.air_springs {
+            channels.push((format!("{}.z_m", a.name), "m".into()));
+        }
+        for l in &vehicle.levers {
+            channels.push((format!("{}.lever_m", l.name), "m".into()));
+        }
+        for (k, f) in model.forces().iter().enumerate() {
+            let Some(ws) = f.name().strip_suffix(".wheel_rail") else {
+                continue;
+            };
+            let names = f.output_names();
+            let o = model.force_offsets(k).2;
+            for side in ["left", "right"] {
+                let q = names.iter().position(|n| *n == format!("{side}.q_n"));
+                let y = names.iter().position(|n| *n == format!("{side}.y_n"));
+                if let (Some(q), Some(y)) = (q, y) {
+                    probes.wheels.push((o + q, o + y));
+                    channels.push((format!("{ws}.{side}.q_n"), "N".into()));
+                    channels.push((format!("{ws}.{side}.y_n"), "N".into()));
+                    channels.push((format!("{ws}.{side}.y_over_q"), "1".into()));
+                }
+            }
+        }
+        probes.sensors = vehicle.sensors.len();
+        for s in &vehicle.sensors {
+            for axis in ["x", "y", "z"] {
+                channels.push((format!("{}.a{axis}_m_per_s2", s.name), "m/s²".into()));
+            }
+        }
+        for c in dae.secondary().circuit().log_channels() {
+            channels.push((c.name.clone(), c.unit.to_string()));
+        }
+        Ok(Self {
+            dae,
+            scenario: sc.clone(),
+            equilibrium,
+            y0,
+            yp0,
+            channels,
+            probes,
+        })
+    }
+
+    /// The assembled DAE of the running car.
+    pub fn dae(&self) -> &VehicleDae<PneumaticSecondary> {
+        &self.dae
+    }
+
+    /// The static equilibrium of the standing car the run starts from.
+    pub fn equilibrium(&self) -> &Equilibrium {
+        &self.equilibrium
+    }
+
+    /// The scenario.
+    pub fn scenario(&self) -> &TrackRunScenario {
+        &self.scenario
+    }
+
+    /// Reported channels: (name with unit suffix, SI unit).
+    pub fn channels(&self) -> &[(String, String)] {
+        &self.channels
+    }
+
+    /// Index of channel `name`.
+    pub fn channel(&self, name: &str) -> Option<usize> {
+        self.channels.iter().position(|c| c.0 == name)
+    }
+
+    fn record(
+        &self,
+        t: f64,
+        y: &[f64],
+        yp: &[f64],
+        ws: &mut <VehicleDae<PneumaticSecondary> as Dae>::Workspace,
+        row: &mut Vec<f64>,
+        circuit_log: &mut [f64],
+    ) -> Result<(), TrackRunError> {
+        let dae = &self.dae;
+        let vehicle = dae.vehicle();
+        let model = &vehicle.model;
+        let layout = *dae.layout();
+        dae.ports(t, y, ws).map_err(|e| TrackRunError::Solver {
+            t,
+            message: e.to_string(),
+        })?;
+        let lambda = &y[layout.lambda..layout.lambda + model.nc()];
+        let inputs = std::mem::take(&mut ws.inputs);
+        force_element_outputs(model, &mut ws.data, t, &inputs, lambda);
+        ws.inputs = inputs;
+        row.clear();
+        for &c in &self.probes.carbody {
+            row.push(y[layout.q + c]);
+        }
+        row.extend(ws.z.iter().copied());
+        row.extend(ws.lever.iter().copied());
+        for &(q, yy) in &self.probes.wheels {
+            let (q, yf) = (ws.data.outputs[q], ws.data.outputs[yy]);
+            row.push(q);
+            row.push(yf);
+            row.push(if q.abs() > 1e-9 { yf / q } else { 0.0 });
+        }
+        if self.probes.sensors > 0 {
+            body_accelerations(model, &mut ws.data, &yp[layout.v..layout.v + model.nv()]);
+            let g = model.gravity();
+            for s in &vehicle.sensors {
+                let a = point_acceleration(&ws.data, &s.point);
+                // specific force (what an accelerometer reads) in the carbody axes
+                let rot = ws.data.kin.world_m_body[s.point.body.0].rot;
+                let f = rot.transpose() * (a - g);
+                row.extend([f.x, f.y, f.z]);
+            }
+        }
+        let so = dae.secondary_offset();
+        let ports = PortState {
+            z: &ws.z,
+            zdot: &ws.zdot,
+            lever: &ws.lever,
+        };
+        dae.secondary()
+            .log_values(&y[so..], &ports, &mut ws.secondary, circuit_log);
+        row.extend(circuit_log.iter().copied());
+        Ok(())
+    }
+
+    /// Integrates the run; `on_sample(t, values)` receives every sample (values in the order of
+    /// [`TrackRunSetup::channels`]) as soon as it is computed, so a failed run keeps what came
+    /// before the failure.
+    pub fn run(&self, on_sample: &mut SampleSink<'_>) -> Result<TrackRunResult, TrackRunError> {
+        let dae = &self.dae;
+        let sc = &self.scenario;
+        let circuit = dae.secondary().circuit();
+        let fail = |t: f64| {
+            move |e: pneumetro_dae::SolverError| TrackRunError::Solver {
+                t,
+                message: e.to_string(),
+            }
+        };
+        let mut atol = crate::loading::absolute_tolerances(dae, &self.y0, sc.rtol);
+        let model = &dae.vehicle().model;
+        let layout = *dae.layout();
+        let (nv, nc) = (model.nv(), model.nc());
+        for start in [layout.q, layout.v] {
+            atol[start..start + nv].fill(sc.atol_mechanics);
+        }
+        // multipliers (N): a thousandth of a newton
+        for start in [layout.mu, layout.lambda] {
+            atol[start..start + nc].fill(1e-3);
+        }
+        let mut opts = SolverOptions::with_tolerances(sc.rtol, Tolerance::PerComponent(atol));
+        opts.max_steps = 100_000_000;
+        let mut solver = Bdf::new(dae, opts).map_err(fail(0.0))?;
+        solver.init(0.0, &self.y0, &self.yp0).map_err(fail(0.0))?;
+        dae.init_modes(0.0, &self.y0, solver.workspace_mut())
+            .map_err(|e| TrackRunError::Solver {
+                t: 0.0,
+                message: e.to_string(),
+            })?;
+        let mut ws = dae.workspace();
+        let n_circuit = circuit.log_channels().len();
+        let mut circuit_log = vec![0.0; n_circuit];
+        let mut row = Vec::with_capacity(self.channels.len());
+        let base = self.channels.len() - n_circuit;
+        let idx = |name: &str| circuit.log_channel_index(name).map(|i| base + i);
+        let (supplied, exhausted, stored) = (
+            idx("air.supplied_kg"),
+            idx("air.exhausted_kg"),
+            idx("air.stored_kg"),
+        );
+        let pick = |row: &[f64], i: Option<usize>| i.map(|i| row[i]).unwrap_or(f64::NAN);
+        self.record(
+            0.0,
+            &self.y0,
+            &self.yp0,
+            &mut ws,
+            &mut row,
+            &mut circuit_log,
+        )?;
+        on_sample(0.0, &row).map_err(|m| TrackRunError::Solver { t: 0.0, message: m })?;
+        let stored0 = pick(&row, stored);
+        let n_out = (sc.t_end_s / sc.output_interval_s).round().max(1.0) as usize;
+        let start = Instant::now();
+        let mut y = vec![0.0; dae.dim()];
+        let mut yp = vec![0.0; dae.dim()];
+        for k in 1..=n_out {
+            let t_out = (k as f64 * sc.output_interval_s).min(sc.t_end_s);
+            solver.solve_to(t_out).map_err(fail(solver.t()))?;
+            y.copy_from_slice(solver.y());
+            yp.copy_from_slice(solver.yp());
+            self.record(t_out, &y, &yp, &mut ws, &mut row, &mut circuit_log)?;
+            on_sample(t_out, &row).map_err(|m| TrackRunError::Solver {
+                t: t_out,
+                message: m,
+            })?;
+        }
+        let wall = start.elapsed().as_secs_f64();
+        Ok(TrackRunResult {
+            air_injected_kg: pick(&row, supplied),
+            air_exhausted_kg: pick(&row, exhausted),
+            air_stored_kg: [stored0, pick(&row, stored)],
+            stats: solver.stats(),
+            wall_time_s: wall,
+        })
+    }
+}
+
+/// The running car's starting state: the standing equilibrium `eq` (same model at speed 0),
+/// wheelsets spinning at `spin_rad_per_s` = V/r (r the rolling radius of the centred
+/// wheelset), and v' consistent with the force rows (r_v is linear in v' through the mass
+/// matrix).
+fn rolling_state(
+    dae: &VehicleDae<PneumaticSecondary>,
+    eq: &Equilibrium,
+    spin_rad_per_s: f64,
+) -> Result<(Vec<f64>, Vec<f64>), TrackRunError> {
+    let vehicle = dae.vehicle();
+    let model = &vehicle.model;
+    let l = *dae.layout();
+    let (mut y, mut yp) = (eq.y.clone(), eq.yp.clone());
+    for w in &vehicle.wheelsets {
+        let prefix = format!("{}.", model.tree().body(w.body).name);
+        for k in 0..model.nv() {
+            let n = model.tree().coordinate_name(k);
+            // x-z-y sequence: the spin about the axle is the last Cardan angle, `ry`
+            if n.starts_with(&prefix) && n.ends_with(".ry") {
+                y[l.v + k] = spin_rad_per_s;
+                yp[l.q + k] = spin_rad_per_s;
+            }
+        }
+    }
+    let mut ws = dae.workspace();
+    let mut res = vec![0.0; dae.dim()];
+    let err = |e: String| TrackRunError::Solver { t: 0.0, message: e };
+    dae.residual(0.0, &y, &yp, &mut ws, &mut res)
+        .map_err(|e| err(e.to_string()))?;
+    crba(model, &mut ws.data);
+    let nv = model.nv();
+    let rv = nalgebra::DVector::from_column_slice(&res[l.v..l.v + nv]);
+    let dv = ws
+        .data
+        .mass_matrix
+        .clone()
+        .lu()
+        .solve(&rv)
+        .ok_or_else(|| err("singular mass matrix".into()))?;
+    for k in 0..nv {
+        yp[l.v + k] -= dv[k];
+    }
+    Ok((y, yp))
+}

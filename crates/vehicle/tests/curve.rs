@@ -1,0 +1,126 @@
+//! Curve passing (thesis §4.2.2; results §4.3.1, Fig. 4.11–4.12, Table 4.3) on the reference
+//! car with wheel/rail contact and its four-point circuit, at 10 m/s on R = 100 m without cant.
+//!
+//! To keep the test short the track is the thesis curve with a shorter arc (150 m instead of
+//! 470 m: 15 s in the arc instead of 47 s) and shorter straights; the full thesis track runs in
+//! `cargo bench -p pneumetro-vehicle --bench track_runs -- curve`.
+
+use pneumetro_track::Track;
+use pneumetro_vehicle::VehicleSpec;
+use pneumetro_vehicle::curve::{CurveScenario, CurveSummary, run_curve};
+use std::path::PathBuf;
+use std::sync::Arc;
+
+fn spec() -> VehicleSpec {
+    VehicleSpec::from_file(&PathBuf::from(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../vehicles/metro_reference.toml"
+    )))
+    .unwrap()
+}
+
+/// The thesis curve (15 m transitions, R 100 m, no cant) with a 150 m arc, entered 15 m after
+/// the start by the car centre (its leading wheelset 9 m after it).
+fn short_curve() -> Arc<Track> {
+    Arc::new(
+        Track::from_toml_str(
+            r#"
+            name = "thesis curve R100 with a 150 m arc"
+            length_m = 260.0
+            [[curves]]
+            start_m = 15.0
+            entry_transition_m = 15.0
+            arc_m = 150.0
+            exit_transition_m = 15.0
+            radius_m = 100.0
+            direction = "left"
+            cant_m = 0.0
+            "#,
+        )
+        .unwrap(),
+    )
+}
+
+fn run(valves: bool, h: f64, t_end_s: f64) -> CurveSummary {
+    let mut sc = CurveScenario::thesis(short_curve());
+    sc.run.valves = valves;
+    sc.run.heat_transfer_w_per_k = Some(h);
+    sc.run.t_end_s = t_end_s;
+    let (s, r) = run_curve(&spec(), &sc).unwrap();
+    println!(
+        "valves {valves:5}, h_eq {h:7.0e} W/K: roll at arc start {:.5} rad, at arc end {:.5} rad, max {:.5} rad; air injected to the arc end {:.4} kg; Y/Q max {:.2}; Q in [{:.0}, {:.0}] N; {:.1} x real time; {}",
+        s.roll_angle_arc_start_rad,
+        s.roll_angle_end_of_curve_rad,
+        s.roll_angle_max_rad,
+        s.air_injected_kg,
+        s.y_over_q_max,
+        s.wheel_load_range_n[0],
+        s.wheel_load_range_n[1],
+        t_end_s / r.wall_time_s,
+        r.stats
+    );
+    // air accounting of the circuit: entered − exhausted − stored change = 0
+    assert!(
+        s.air_balance_error_kg.abs() < 1e-9,
+        "{}",
+        s.air_balance_error_kg
+    );
+    s
+}
+
+#[test]
+fn without_valves_the_isothermal_car_rolls_more_than_the_adiabatic_one() {
+    // Fig. 4.11 (valves disconnected): in the curve the roll angle is lower for h_eq = 0 W/K
+    // (adiabatic, stiffer) than for h_eq = 1e4 W/K (close to isothermal).
+    // the car centre reaches the end of the short arc at 18 s: the run stops there
+    let timing_end = 18.0;
+    let adiabatic = run(false, 0.0, timing_end);
+    let isothermal = run(false, 1e4, timing_end);
+    assert!((adiabatic.timing.arc_end_s - timing_end).abs() < 0.05);
+    let (a, i) = (
+        adiabatic.roll_angle_end_of_curve_rad,
+        isothermal.roll_angle_end_of_curve_rad,
+    );
+    // the car rolls outward by a few mrad (1 m/s² on a 17 t body on air springs)
+    assert!(a > 1e-3 && a < 0.1, "adiabatic roll {a}");
+    // adiabatic stiffness / isothermal stiffness of the volume term is γ = 1.4: expect a
+    // clearly larger roll for the isothermal car
+    assert!(i > 1.1 * a, "isothermal {i} vs adiabatic {a}");
+    // and no air enters or leaves a circuit without valves
+    assert!(adiabatic.air_injected_total_kg.abs() < 1e-12);
+}
+
+#[test]
+fn with_valves_the_roll_is_reduced_and_air_use_grows_with_heat_transfer() {
+    // Fig. 4.12 and Table 4.3: the levelling valves inflate the outer bellows and deflate the
+    // inner ones, reducing the roll angle in the curve; the air injected during the curve
+    // entry grows with h_eq: 0.049 < 0.052 < 0.067 < 0.072 kg for h_eq = 0, 1, 10, 1e4 W/K
+    // (thesis, 47 s in the arc; here 15 s).
+    let t_end = 18.0;
+    let free = run(false, 10.0, t_end);
+    let thesis = [0.049, 0.052, 0.067, 0.072];
+    let mut air = Vec::new();
+    for (h, reference) in [0.0, 1.0, 10.0, 1e4].into_iter().zip(thesis) {
+        let s = run(true, h, t_end);
+        println!(
+            "  h_eq {h:7.0e}: air injected {:.4} kg (thesis {reference} kg on the full curve)",
+            s.air_injected_kg
+        );
+        if h == 10.0 {
+            assert!(
+                s.roll_angle_end_of_curve_rad < free.roll_angle_end_of_curve_rad,
+                "valves: {} rad, no valves: {} rad",
+                s.roll_angle_end_of_curve_rad,
+                free.roll_angle_end_of_curve_rad
+            );
+        }
+        air.push(s.air_injected_kg);
+    }
+    assert!(
+        air[0] > 0.0,
+        "the valves must inject air in the curve: {air:?}"
+    );
+    for w in air.windows(2) {
+        assert!(w[1] > w[0], "air injected must grow with h_eq: {air:?}");
+    }
+}
