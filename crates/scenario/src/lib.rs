@@ -69,6 +69,8 @@
 
 pub mod batch;
 pub mod dqq;
+pub mod comfort;
+pub mod curve;
 mod error;
 pub mod loading;
 pub mod params;
