@@ -68,9 +68,9 @@
 //! benchmark until the physics scenarios register theirs.
 
 pub mod batch;
-pub mod dqq;
 pub mod comfort;
 pub mod curve;
+pub mod dqq;
 mod error;
 pub mod loading;
 pub mod params;
