@@ -1,8 +1,9 @@
 //! The reference metro car at 20 m/s over 100 m of ORE B176 low-level track (all four
 //! irregularity components, `tracks/ore_b176_low_100m.toml`; the run of 156 m starts on the
 //! fade-in and covers the full-amplitude stretch 50 … 150 m), with S1002/60E1 constraint
-//! contact and linear air springs: simulated seconds per wall second (one core), and the share
-//! of the residual spent in the wheel/rail contact (4 constraints + 4 creep-force elements).
+//! contact and linear air springs: simulated seconds per wall second (one core; best and median
+//! of 5 identical runs), and the share of the residual spent in the wheel/rail contact
+//! (4 constraints + 4 creep-force elements; best of 5 batches of 2000 evaluations each).
 //! Run with `cargo bench -p pneumetro-wheelrail --bench car`.
 
 use pneumetro_dae::{Bdf, Dae, SolverOptions, Tolerance};
@@ -27,6 +28,8 @@ use std::time::Instant;
 
 const SPEED: f64 = 20.0;
 const R0: f64 = 0.42;
+/// Repetitions of each timed run.
+const REPEATS: usize = 5;
 
 fn car(
     law: CreepLaw,
@@ -176,41 +179,56 @@ fn main() {
         let rest = car(law.clone(), geometry.clone(), track.clone(), 0.0);
         let dae = car(law, geometry.clone(), track.clone(), SPEED);
         let (y0, yp0) = initial_state(&dae, &rest, r);
-        let mut solver = Bdf::new(
-            &dae,
-            SolverOptions::with_tolerances(rtol, Tolerance::Scalar(atol)),
-        )
-        .unwrap();
-        solver.init(0.0, &y0, &yp0).unwrap();
-        let wall = Instant::now();
-        let outcome = solver.solve_to(t_end);
-        let elapsed = wall.elapsed().as_secs_f64();
-        let stats = solver.stats();
-        match outcome {
-            Ok(_) => println!(
-                "{name:16} rtol {rtol:.0e} atol {atol:.0e}: {t_end:.1} s simulated in {elapsed:.2} s wall → {:.1} × real time; {stats}",
-                t_end / elapsed
-            ),
-            Err(e) => {
+        // The same deterministic run REPEATS times: the best wall time measures the code on a
+        // shared machine, the median shows the spread.
+        let mut walls = Vec::with_capacity(REPEATS);
+        let mut last = None;
+        for _ in 0..REPEATS {
+            let mut solver = Bdf::new(
+                &dae,
+                SolverOptions::with_tolerances(rtol, Tolerance::Scalar(atol)),
+            )
+            .unwrap();
+            solver.init(0.0, &y0, &yp0).unwrap();
+            let wall = Instant::now();
+            let outcome = solver.solve_to(t_end);
+            let elapsed = wall.elapsed().as_secs_f64();
+            if let Err(e) = outcome {
                 println!(
                     "{name:16}: failed at t = {:.3} s after {elapsed:.2} s wall: {e}",
                     solver.t()
                 );
-                continue;
+                break;
             }
+            walls.push(elapsed);
+            last = Some(solver);
         }
+        let Some(solver) = last.filter(|_| walls.len() == REPEATS) else {
+            continue;
+        };
+        walls.sort_by(f64::total_cmp);
+        let (best, median) = (walls[0], walls[REPEATS / 2]);
+        println!(
+            "{name:16} rtol {rtol:.0e} atol {atol:.0e}: {t_end:.1} s simulated in {best:.3} s wall (best of {REPEATS}; median {median:.3} s) → {:.1} × real time (median {:.1} ×); {}",
+            t_end / best,
+            t_end / median,
+            solver.stats()
+        );
         // share of the contact in one residual, at the final state
         let y = solver.y().to_vec();
         let yp = solver.yp().to_vec();
         let mut ws = dae.workspace();
         let mut res = vec![0.0; dae.dim()];
         let n = 2000;
-        let t0 = Instant::now();
-        for _ in 0..n {
-            dae.residual(t_end, &y, &yp, &mut ws, &mut res).unwrap();
+        let (mut t_res, mut t_contact) = (f64::INFINITY, f64::INFINITY);
+        for _ in 0..REPEATS {
+            let t0 = Instant::now();
+            for _ in 0..n {
+                dae.residual(t_end, &y, &yp, &mut ws, &mut res).unwrap();
+            }
+            t_res = t_res.min(t0.elapsed().as_secs_f64() / n as f64);
+            t_contact = t_contact.min(contact_time(&dae, &mut ws, &y, n));
         }
-        let t_res = t0.elapsed().as_secs_f64() / n as f64;
-        let t_contact = contact_time(&dae, &mut ws, &y, n);
         println!(
             "{:16}  residual {:.1} µs, of which wheel/rail contact {:.1} µs ({:.0} %)",
             "",
