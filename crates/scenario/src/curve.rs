@@ -204,7 +204,10 @@ impl ScenarioRunner for Curve {
         vec![
             known::SPEED_M_PER_S.with_default(ParamDefault::Number(10.0)),
             known::HEAT_TRANSFER_W_PER_K.with_default(ParamDefault::Number(10.0)),
-            known::T_END_S.with_default(ParamDefault::Number(65.0)),
+            // until the leading wheelset leaves the arc: beyond it, on the exit transition, the
+            // run currently fails (a wheelset leaves the contact tables, see
+            // crates/vehicle/src/curve.rs)
+            known::T_END_S.with_default(ParamDefault::Number(53.0)),
             known::LOG_INTERVAL_S.with_default(ParamDefault::Number(0.05)),
             known::RTOL.with_default(ParamDefault::Number(1e-5)),
             known::TRACK.with_default(ParamDefault::Optional),

@@ -4,6 +4,15 @@
 //! car centre in the curve from 5 s to 55 s). Reported: the carbody roll angle, bellows
 //! pressures, the wheel forces Q and Y and Y/Q, and the air injected by the levelling valves
 //! during the curve entry (from the start to the end of the constant-radius arc).
+//!
+//! Known limitation: in the arc the relative yaw coordinates of every body drift together
+//! (≈ −0.13 rad after 25 s in the arc with FASTSIM, μ = 0.3) while the lateral positions stay
+//! steady, and shortly after the leading bogie enters the exit transition a wheelset leaves the
+//! contact tables (y = 15 mm) and the integration stops. The cause is not found yet (the track
+//! geometry is consistent: heading = direction of the centre line); the wheel forces Y in the
+//! arc are the most exposed to it, the carbody roll and the air consumption, set by the
+//! centrifugal load on the air springs, the least. The scenario's default run ends when the
+//! leading wheelset leaves the arc.
 
 use crate::VehicleSpec;
 use crate::track_run::{
@@ -19,7 +28,8 @@ pub struct CurveTiming {
     pub entry_start_s: f64,
     /// Start of the constant-radius arc.
     pub arc_start_s: f64,
-    /// End of the arc (start of the exit transition).
+    /// End of the arc for the whole car: the leading wheelset leaves the arc (the time the
+    /// "end of curve" quantities are taken at).
     pub arc_end_s: f64,
     /// End of the exit transition.
     pub exit_end_s: f64,
@@ -88,11 +98,12 @@ pub struct CurveSummary {
     pub timing: CurveTiming,
     /// Largest carbody roll angle magnitude relative to the track, rad.
     pub roll_angle_max_rad: f64,
-    /// Roll angle magnitude at the end of the arc, rad.
+    /// Roll angle magnitude at the end of the arc (leading wheelset leaving it), rad.
     pub roll_angle_end_of_curve_rad: f64,
     /// Roll angle magnitude when the car centre enters the arc, rad.
     pub roll_angle_arc_start_rad: f64,
-    /// Air supplied by the levelling valves from the start to the end of the arc, kg.
+    /// Air supplied by the levelling valves from the start to the end of the arc (leading
+    /// wheelset leaving it), kg.
     pub air_injected_kg: f64,
     /// Air supplied over the whole run, kg.
     pub air_injected_total_kg: f64,
@@ -221,13 +232,20 @@ pub struct CurveSetup {
 impl CurveSetup {
     /// Builds the model, its starting state and finds the curve of the track.
     pub fn new(spec: &VehicleSpec, sc: &CurveScenario) -> Result<Self, TrackRunError> {
-        let timing = CurveTiming::of_track(&sc.run.track, sc.run.start_m, sc.run.speed_m_per_s)
+        let mut timing = CurveTiming::of_track(&sc.run.track, sc.run.start_m, sc.run.speed_m_per_s)
             .ok_or_else(|| {
                 TrackRunError::Parameter(format!(
                     "the track `{}` has no curve (curvature zero everywhere)",
                     sc.run.track.name()
                 ))
             })?;
+        // the car is wholly in the arc until its leading wheelset leaves it
+        let lead = crate::comfort_run::leading_wheelset_offset_m(spec);
+        if let Some(t) =
+            CurveTiming::of_track(&sc.run.track, sc.run.start_m + lead, sc.run.speed_m_per_s)
+        {
+            timing.arc_end_s = t.arc_end_s;
+        }
         let run = TrackRunSetup::new(spec, &sc.run)?;
         Ok(Self { run, timing })
     }

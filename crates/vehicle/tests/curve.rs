@@ -72,11 +72,12 @@ fn run(valves: bool, h: f64, t_end_s: f64) -> CurveSummary {
 fn without_valves_the_isothermal_car_rolls_more_than_the_adiabatic_one() {
     // Fig. 4.11 (valves disconnected): in the curve the roll angle is lower for h_eq = 0 W/K
     // (adiabatic, stiffer) than for h_eq = 1e4 W/K (close to isothermal).
-    // the car centre reaches the end of the short arc at 18 s: the run stops there
-    let timing_end = 18.0;
+    // the leading wheelset (6 m ahead of the centre) leaves the short arc at 17.4 s: the
+    // run stops there
+    let timing_end = 17.5;
     let adiabatic = run(false, 0.0, timing_end);
     let isothermal = run(false, 1e4, timing_end);
-    assert!((adiabatic.timing.arc_end_s - timing_end).abs() < 0.05);
+    assert!((adiabatic.timing.arc_end_s - 17.4).abs() < 0.05);
     let (a, i) = (
         adiabatic.roll_angle_end_of_curve_rad,
         isothermal.roll_angle_end_of_curve_rad,
@@ -96,7 +97,7 @@ fn with_valves_the_roll_is_reduced_and_air_use_grows_with_heat_transfer() {
     // inner ones, reducing the roll angle in the curve; the air injected during the curve
     // entry grows with h_eq: 0.049 < 0.052 < 0.067 < 0.072 kg for h_eq = 0, 1, 10, 1e4 W/K
     // (thesis, 47 s in the arc; here 15 s).
-    let t_end = 18.0;
+    let t_end = 17.5;
     let free = run(false, 10.0, t_end);
     let thesis = [0.049, 0.052, 0.067, 0.072];
     let mut air = Vec::new();
