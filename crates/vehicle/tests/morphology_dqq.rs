@@ -2,7 +2,10 @@
 //! from 5 s to 10 s, then held; here 15 s in all) on the morphologies without valves, against
 //! the thesis's findings: the three-point car limits the wheel-load variation against the four-
 //! and two-point cars (§4.4.2, Fig. 4.24), and the H2 systems halve the rear wheelset's force
-//! fluctuation (§4.5.3, Fig. 4.32). Heat transfer of the files (h_eq = 10 W/K).
+//! fluctuation (§4.5.3, Fig. 4.32); with the valves connected, the two-point car's valves do
+//! not act and its stiffer bar raises the load variation (§4.4.3, Fig. 4.26), and the H2 cars'
+//! load variation stays that of their no-valve case (§4.5.4, Fig. 4.34). Heat transfer of the
+//! files (h_eq = 10 W/K).
 
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::dqq::{DqqRun, DqqScenario, run_dqq};
@@ -30,6 +33,13 @@ fn without_valves(mut s: VehicleSpec) -> VehicleSpec {
 }
 
 fn run(name: &str, s: &VehicleSpec) -> DqqRun {
+    let r = run_with_valves(name, s);
+    // no valve: no air enters or leaves
+    assert!(r.air_injected_kg.abs() < 1e-12 && r.air_exhausted_kg.abs() < 1e-12);
+    r
+}
+
+fn run_with_valves(name: &str, s: &VehicleSpec) -> DqqRun {
     let sc = DqqScenario {
         t_end_s: 15.0,
         output_interval_s: 0.1,
@@ -45,8 +55,7 @@ fn run(name: &str, s: &VehicleSpec) -> DqqRun {
         r.air_injected_kg,
         r.wall_time_s
     );
-    // no valve: no air enters or leaves, and the accounting closes
-    assert!(r.air_injected_kg.abs() < 1e-12 && r.air_exhausted_kg.abs() < 1e-12);
+    // the air accounting closes: entered − exhausted − stored change = 0
     assert!(r.air_balance_error_kg().abs() < 1e-9, "{name}");
     r
 }
@@ -100,5 +109,41 @@ fn three_point_and_h2_cars_limit_the_wheel_load_variation_in_twist() {
             rear / classical
         );
         assert!(rear < 0.6 * classical, "{name} H2: {rear} vs {classical}");
+    }
+    // §4.4.3 (Fig. 4.26): with valves, "the levelling valves do not operate because the
+    // displacement in the bogie centre does not go over the valve engaging limit. However, load
+    // variations are more important than for the situation without valves because the
+    // anti-roll bar is stiffer" (132 against 33 kN·m)
+    let two_valves = run_with_valves("two-point, valves", &spec("metro_two_point.toml"));
+    assert!(two_valves.air_injected_kg.abs() < 1e-12 && two_valves.air_exhausted_kg.abs() < 1e-12);
+    assert!(
+        two_valves.dqq_max > two.dqq_max,
+        "{} vs {}",
+        two_valves.dqq_max,
+        two.dqq_max
+    );
+    // §4.5.4 (Fig. 4.34): with valves and the stiffer H2, "the wheel load variations are the
+    // same as without valves even though the system is stiffer": in twist the H2 fluid moves
+    // between the cylinders without compressing the accumulators (Fig. 4.28b)
+    for (name, file, low) in [
+        (
+            "pneumatic H2, valves",
+            "metro_pneumatic_h2.toml",
+            &pneumatic_h2,
+        ),
+        (
+            "hydraulic H2, valves",
+            "metro_hydraulic_h2.toml",
+            &hydraulic_h2,
+        ),
+    ] {
+        let high = run_with_valves(name, &spec(file));
+        let ratio = high.dqq_max / low.dqq_max;
+        println!(
+            "{name}: ΔQ/Q max {:.4} against {:.4} without valves ({ratio:.2}×)",
+            high.dqq_max, low.dqq_max
+        );
+        assert!((ratio - 1.0).abs() < 0.25, "{name}: {ratio}");
+        assert!(high.dqq_max < two_valves.dqq_max);
     }
 }
