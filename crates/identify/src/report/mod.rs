@@ -3,15 +3,15 @@
 //! configuration, step relaxations, quasi-static loops; the named cause in plain words and the
 //! held-out gain.
 
-pub mod svg;
+pub mod plot;
 
 use crate::dataset::{Dataset, TestKind};
 use crate::reduce::TestReduction;
 use crate::workflow::objective::{Block, BlockData, build_blocks};
 use crate::workflow::{Diagnosis, ModelFit};
+use plot::{Plot, Series, Style};
 use std::fmt::Write as _;
 use std::path::Path;
-use svg::{BASELINE, EXTENDED, MEASURED, Plot, Series, Style};
 
 /// Model value of a sine channel from a fit's residuals: data + r·σ.
 fn sine_model(b: &Block, f: &ModelFit, ci: usize) -> Option<nalgebra::Complex<f64>> {
@@ -95,8 +95,7 @@ pub fn write_report(
             (1, "bellows pressure gain −P_b1/X₁", "Pa/m", "bellows_gain"),
         ] {
             let mut f = Vec::new();
-            let (mut mag, mut ph, mut emag, mut eph) =
-                (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+            let (mut mag, mut ph) = (Vec::new(), Vec::new());
             let (mut bm, mut bp, mut fm, mut fp) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
             for b in &sel {
                 if let BlockData::Sine {
@@ -115,8 +114,6 @@ pub fn write_report(
                     f.push(*frequency_hz);
                     mag.push(v.norm());
                     ph.push(v.arg().to_degrees());
-                    emag.push(2.0 * channels[c].sigma);
-                    eph.push((2.0 * channels[c].sigma / v.norm()).to_degrees());
                     let bv = sine_model(b, baseline, c).unwrap_or_default();
                     let fv = sine_model(b, final_fit, c).unwrap_or_default();
                     bm.push(bv.norm());
@@ -128,26 +125,22 @@ pub fn write_report(
             if f.is_empty() {
                 continue;
             }
-            for (what, y, e, yb, yf, yl) in [
-                ("magnitude", &mag, &emag, &bm, &fm, unit.to_string()),
-                ("phase", &ph, &eph, &bp, &fp, "degrees".to_string()),
+            for (what, y, yb, yf, yl) in [
+                ("magnitude", &mag, &bm, &fm, unit.to_string()),
+                ("phase", &ph, &bp, &fp, "degrees".to_string()),
             ] {
                 let mut series = vec![
                     Series {
-                        name: "measured ±2σ".into(),
+                        name: "measured".into(),
                         x: f.clone(),
                         y: y.clone(),
-                        err: Some(e.clone()),
                         style: Style::Markers,
-                        color: MEASURED,
                     },
                     Series {
                         name: "baseline".into(),
                         x: f.clone(),
                         y: yb.clone(),
-                        err: None,
-                        style: Style::Dashed,
-                        color: BASELINE,
+                        style: Style::Line,
                     },
                 ];
                 if extended {
@@ -155,9 +148,7 @@ pub fn write_report(
                         name: "extended".into(),
                         x: f.clone(),
                         y: yf.clone(),
-                        err: None,
                         style: Style::Line,
-                        color: EXTENDED,
                     });
                 }
                 let p = Plot {
@@ -168,7 +159,7 @@ pub fn write_report(
                     series,
                 };
                 let name = format!("{tag}_{what}_{cfg}_a{:.1}mm.svg", a * 1e3).replace(' ', "_");
-                write(out, &name, &p.render(720.0, 380.0))?;
+                p.draw(out, &name)?;
                 plots.push((format!("{chan}, {what}: {cfg}, {:.1} mm", a * 1e3), name));
             }
         }
@@ -221,17 +212,13 @@ pub fn write_report(
                 name: "measured".into(),
                 x: x.clone(),
                 y: meas,
-                err: None,
                 style,
-                color: MEASURED,
             },
             Series {
                 name: "baseline".into(),
                 x: x.clone(),
                 y: bmod,
-                err: None,
-                style: Style::Dashed,
-                color: BASELINE,
+                style: Style::Line,
             },
         ];
         if extended {
@@ -239,9 +226,7 @@ pub fn write_report(
                 name: "extended".into(),
                 x: x.clone(),
                 y: fmod,
-                err: None,
                 style: Style::Line,
-                color: EXTENDED,
             });
         }
         let p = Plot {
@@ -252,7 +237,7 @@ pub fn write_report(
             series,
         };
         let name = format!("{}.svg", t.id);
-        write(out, &name, &p.render(720.0, 380.0))?;
+        p.draw(out, &name)?;
         plots.push((format!("{kind}: {}", t.id), name));
     }
     // report.md
