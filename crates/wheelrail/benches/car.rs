@@ -99,15 +99,27 @@ fn initial_state(
 }
 
 /// Mean time of the contact part of one residual: the wheel/rail constraints and force
-/// elements evaluated on the kinematics of the last residual.
+/// elements evaluated alternately on the kinematics of `y` and of a slightly moved state, so
+/// that, as in a residual, each state's table lookups are computed by the first user and
+/// shared with the second.
 fn contact_time(
     dae: &VehicleDae<LinearAirSprings>,
     ws: &mut <VehicleDae<LinearAirSprings> as Dae>::Workspace,
     y: &[f64],
+    yp: &[f64],
     n: usize,
 ) -> f64 {
     let model = &dae.vehicle().model;
     let l = *dae.layout();
+    let mut res = vec![0.0; dae.dim()];
+    let mut y_moved = y.to_vec();
+    for q in &mut y_moved[l.q..l.q + model.nv()] {
+        *q += 1e-7;
+    }
+    dae.residual(0.0, &y_moved, yp, ws, &mut res).unwrap();
+    let kin_moved = ws.data.kin.clone();
+    dae.residual(0.0, y, yp, ws, &mut res).unwrap();
+    let kin_at_y = ws.data.kin.clone();
     let nc = model.nc();
     let lambda = y[l.lambda..l.lambda + nc].to_vec();
     let mut f_ext = vec![Force::ZERO; model.tree().len()];
@@ -117,8 +129,8 @@ fn contact_time(
     let mut nterms = vec![0; nc];
     let modes: Vec<i8> = Vec::new();
     let t0 = Instant::now();
-    for _ in 0..n {
-        let kin = &ws.data.kin;
+    for i in 0..n {
+        let kin = if i % 2 == 0 { &kin_at_y } else { &kin_moved };
         let fctx = ForceContext {
             t: 0.0,
             model,
@@ -227,7 +239,7 @@ fn main() {
                 dae.residual(t_end, &y, &yp, &mut ws, &mut res).unwrap();
             }
             t_res = t_res.min(t0.elapsed().as_secs_f64() / n as f64);
-            t_contact = t_contact.min(contact_time(&dae, &mut ws, &y, n));
+            t_contact = t_contact.min(contact_time(&dae, &mut ws, &y, &yp, n));
         }
         println!(
             "{:16}  residual {:.1} µs, of which wheel/rail contact {:.1} µs ({:.0} %)",

@@ -223,7 +223,7 @@ impl Alignment {
     }
 
     /// ∫ (cos ψ, sin ψ) ds from `a` to `b` (both inside [0, length]), Gauss–Legendre on each
-    /// smooth piece.
+    /// smooth piece, in closed form on straight pieces.
     fn integrate_tangent(&self, a: f64, b: f64) -> [f64; 2] {
         let mut acc = [0.0, 0.0];
         let mut lo = a;
@@ -236,6 +236,18 @@ impl Alignment {
                 b
             };
             let hi = hi.min(lo + GRID_STEP_M);
+            if k >= 1
+                && k < self.s.len()
+                && self.curvature[k - 1] == 0.0
+                && self.curvature[k] == 0.0
+            {
+                // straight piece: the heading is constant, the integral exact in closed form
+                let (sn, cs) = self.heading[k - 1].sin_cos();
+                acc[0] += (hi - lo) * cs;
+                acc[1] += (hi - lo) * sn;
+                lo = hi;
+                continue;
+            }
             let half = 0.5 * (hi - lo);
             let mid = 0.5 * (hi + lo);
             for (x, w) in GL5_X.iter().zip(GL5_W.iter()) {

@@ -1,5 +1,6 @@
 //! The two normal-contact constraints of a wheelset as a multibody constraint (thesis §4.1.2).
 
+use super::cache::ContactCache;
 use super::evaluate::WheelsetPose;
 use super::model::{RailInput, WheelsetContactModel};
 use pneumetro_multibody::BodyId;
@@ -26,6 +27,7 @@ pub struct WheelRailConstraint {
     offset_m: f64,
     model: Arc<WheelsetContactModel>,
     rails: Arc<dyn RailInput>,
+    cache: Arc<ContactCache>,
 }
 
 /// Pose of `wheelset` relative to `track_frame`, with the world centre and the world rotation
@@ -71,7 +73,15 @@ impl WheelRailConstraint {
             offset_m,
             model,
             rails,
+            cache: Arc::default(),
         }
+    }
+
+    /// Shares the rail offsets and table lookups with the wheelset's creep-force element
+    /// through `cache` (evaluated once per state instead of once per user).
+    pub fn sharing(mut self, cache: Arc<ContactCache>) -> Self {
+        self.cache = cache;
+        self
     }
 
     pub(crate) fn rails_at(
@@ -81,7 +91,8 @@ impl WheelRailConstraint {
         t: f64,
     ) -> (RailPairOffsets, f64) {
         let s = kin.s[0] + self.offset_m + pose.x_m;
-        (self.rails.rail_offsets(s, t), kin.s[1])
+        let rails = self.cache.rails(s, t, || self.rails.rail_offsets(s, t));
+        (rails, kin.s[1])
     }
 }
 
@@ -110,7 +121,9 @@ impl Constraint for WheelRailConstraint {
         let kin = ctx.kin;
         let rel = relative_pose(kin, self.wheelset, self.track_frame);
         let (rails, speed) = self.rails_at(kin, &rel.pose, ctx.t);
-        let sides = self.model.sides(&rel.pose, &rails);
+        let sides = self
+            .model
+            .sides_cached(&rel.pose, &rails, Some(&self.cache));
         if sides[0].lookup.clamped || sides[1].lookup.clamped {
             return Err(EvalError::Recoverable(format!(
                 "{}: wheelset at y = {:.1} mm, roll = {:.1} mrad is outside the contact tables",

@@ -1,5 +1,6 @@
 //! Creep forces (and elastic normal forces) of a wheelset as a multibody force element.
 
+use super::cache::ContactCache;
 use super::constraint::relative_pose;
 use super::evaluate::{WheelsetEvaluation, WheelsetKinematics, WheelsetPose};
 use super::model::{RailInput, WheelsetContactModel};
@@ -35,6 +36,7 @@ pub struct WheelRailForces {
     model: Arc<WheelsetContactModel>,
     rails: Arc<dyn RailInput>,
     load_rows: Option<[usize; 2]>,
+    cache: Arc<ContactCache>,
 }
 
 impl WheelRailForces {
@@ -57,7 +59,15 @@ impl WheelRailForces {
             model,
             rails,
             load_rows,
+            cache: Arc::default(),
         }
+    }
+
+    /// Shares the rail offsets and table lookups with the wheelset's contact constraint
+    /// through `cache` (evaluated once per state instead of once per user).
+    pub fn sharing(mut self, cache: Arc<ContactCache>) -> Self {
+        self.cache = cache;
+        self
     }
 
     /// Element name.
@@ -70,7 +80,9 @@ impl WheelRailForces {
         let kin = ctx.kin;
         let rel = relative_pose(kin, self.wheelset, self.track_frame);
         let s = kin.s[0] + self.offset_m + rel.pose.x_m;
-        let rails = self.rails.rail_offsets(s, ctx.t);
+        let rails = self
+            .cache
+            .rails(s, ctx.t, || self.rails.rail_offsets(s, ctx.t));
         let tf = &kin.world_m_body[self.track_frame.0];
         let velocity = kin.velocity_at_world_point(self.wheelset, &rel.centre_world);
         let omega = kin.angular_velocity(self.wheelset);
@@ -83,7 +95,7 @@ impl WheelRailForces {
             Some([l, r]) => [ctx.multipliers[l], ctx.multipliers[r]],
             None => [0.0; 2],
         };
-        self.model.evaluate(
+        self.model.evaluate_cached(
             &rel.pose,
             &rails,
             &WheelsetKinematics {
@@ -95,6 +107,7 @@ impl WheelRailForces {
             },
             loads,
             kin.s[1],
+            Some(&self.cache),
         )
     }
 }

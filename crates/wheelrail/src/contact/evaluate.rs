@@ -1,6 +1,7 @@
 //! The contact of a wheelset at one state: constraint rows, zone loads, creepages and forces.
 //! Everything on the stack; nothing allocates.
 
+use super::cache::ContactCache;
 use super::model::{NormalContact, WheelsetContactModel};
 use crate::creep::{CreepForces, CreepInput};
 use crate::geometry::{MAX_ZONES, SideLookup};
@@ -267,18 +268,39 @@ fn row(k: usize, f: &RailPairFrame, p: &Local, h: f64, hu: f64, hphi: f64) -> Co
 impl WheelsetContactModel {
     /// Contacts of both wheels for `pose` with rails displaced by `rails`.
     pub fn sides(&self, pose: &WheelsetPose, rails: &RailPairOffsets) -> [SideContact; 2] {
-        let f = RailPairFrame::new(rails, 0.0);
-        self.sides_in(&f, &Local::new(pose, &f))
+        self.sides_cached(pose, rails, None)
     }
 
-    fn sides_in(&self, f: &RailPairFrame, p: &Local) -> [SideContact; 2] {
+    /// [`Self::sides`] through the memo `cache` of the wheelset (same result bit for bit).
+    pub(crate) fn sides_cached(
+        &self,
+        pose: &WheelsetPose,
+        rails: &RailPairOffsets,
+        cache: Option<&ContactCache>,
+    ) -> [SideContact; 2] {
+        let f = RailPairFrame::new(rails, 0.0);
+        self.sides_in(&f, &Local::new(pose, &f), cache)
+    }
+
+    fn sides_in(
+        &self,
+        f: &RailPairFrame,
+        p: &Local,
+        cache: Option<&ContactCache>,
+    ) -> [SideContact; 2] {
         let w = 0.5 * f.widening_m;
-        let (l, r) = self.geometry.lookup(p.y, p.roll, w, -w);
-        let eps = self.settings.two_point_blend_m;
-        [
-            SideContact::from_lookup(l, eps),
-            SideContact::from_lookup(r, eps),
-        ]
+        let compute = || {
+            let (l, r) = self.geometry.lookup(p.y, p.roll, w, -w);
+            let eps = self.settings.two_point_blend_m;
+            [
+                SideContact::from_lookup(l, eps),
+                SideContact::from_lookup(r, eps),
+            ]
+        };
+        match cache {
+            Some(c) => c.sides(p.y, p.roll, w, compute),
+            None => compute(),
+        }
     }
 
     /// Both constraint rows; `ds_dt` is the speed of the wheelset along the track (m/s), which
@@ -332,9 +354,23 @@ impl WheelsetContactModel {
         loads: [f64; 2],
         ds_dt: f64,
     ) -> WheelsetEvaluation {
+        self.evaluate_cached(pose, rails, kin, loads, ds_dt, None)
+    }
+
+    /// [`Self::evaluate`] with the table lookups through the memo `cache` of the wheelset
+    /// (same result bit for bit).
+    pub(crate) fn evaluate_cached(
+        &self,
+        pose: &WheelsetPose,
+        rails: &RailPairOffsets,
+        kin: &WheelsetKinematics,
+        loads: [f64; 2],
+        ds_dt: f64,
+        cache: Option<&ContactCache>,
+    ) -> WheelsetEvaluation {
         let frame = RailPairFrame::new(rails, ds_dt);
         let local = Local::new(pose, &frame);
-        let sides = self.sides_in(&frame, &local);
+        let sides = self.sides_in(&frame, &local, cache);
         let mut ev = WheelsetEvaluation {
             pose: *pose,
             sides,

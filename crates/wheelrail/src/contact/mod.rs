@@ -16,11 +16,13 @@
 //! smooth for the integrator; ε → 0 is the rigid switch). The creep forces of every loaded zone
 //! follow from the creepages of the wheel material point relative to the rail.
 
+mod cache;
 mod constraint;
 mod element;
 mod evaluate;
 mod model;
 
+pub use cache::ContactCache;
 pub use constraint::WheelRailConstraint;
 pub use element::{WHEEL_OUTPUTS, WheelRailForces};
 pub use evaluate::{

@@ -1,7 +1,7 @@
 //! The contact model of a wheelset (immutable, shared by all wheelsets with the same
 //! profiles) and its attachment to a multibody model.
 
-use super::{WheelRailConstraint, WheelRailForces};
+use super::{ContactCache, WheelRailConstraint, WheelRailForces};
 use crate::WheelRailError;
 use crate::creep::CreepLaw;
 use crate::geometry::WheelsetGeometry;
@@ -182,17 +182,21 @@ pub fn attach(
                 "a Cardan joint whose parent is the track frame",
             ));
         }
+        let cache = Arc::new(ContactCache::default());
         let load_rows = match model.settings.normal {
             NormalContact::Constraint => {
                 let row = builder.next_constraint_row();
-                builder.add_constraint(Box::new(WheelRailConstraint::new(
-                    &w.name,
-                    w.wheelset,
-                    w.track_frame,
-                    offset_m,
-                    model.clone(),
-                    rails.clone(),
-                )));
+                builder.add_constraint(Box::new(
+                    WheelRailConstraint::new(
+                        &w.name,
+                        w.wheelset,
+                        w.track_frame,
+                        offset_m,
+                        model.clone(),
+                        rails.clone(),
+                    )
+                    .sharing(cache.clone()),
+                ));
                 Some([row, row + 1])
             }
             NormalContact::Hertz { .. } => None,
@@ -205,7 +209,8 @@ pub fn attach(
             model.clone(),
             rails.clone(),
             load_rows,
-        );
+        )
+        .sharing(cache);
         let force_element = element.element_name().to_string();
         builder.add_force(Box::new(element));
         out.push(AttachedWheelset {
