@@ -231,12 +231,20 @@ fn main() {
         let yp = solver.yp().to_vec();
         let mut ws = dae.workspace();
         let mut res = vec![0.0; dae.dim()];
+        // alternating between two nearby states, as Newton iterates do: every residual computes
+        // its contact lookups once (none is left over from the previous call)
+        let l = *dae.layout();
+        let mut y_moved = y.clone();
+        for q in &mut y_moved[l.q..l.q + dae.vehicle().model.nv()] {
+            *q += 1e-7;
+        }
         let n = 2000;
         let (mut t_res, mut t_contact) = (f64::INFINITY, f64::INFINITY);
         for _ in 0..REPEATS {
             let t0 = Instant::now();
-            for _ in 0..n {
-                dae.residual(t_end, &y, &yp, &mut ws, &mut res).unwrap();
+            for i in 0..n {
+                let state = if i % 2 == 0 { &y } else { &y_moved };
+                dae.residual(t_end, state, &yp, &mut ws, &mut res).unwrap();
             }
             t_res = t_res.min(t0.elapsed().as_secs_f64() / n as f64);
             t_contact = t_contact.min(contact_time(&dae, &mut ws, &y, &yp, n));
