@@ -1,12 +1,14 @@
 //! Full runs of the running-car scenarios on the reference car (`vehicles/metro_reference.toml`,
 //! one core): the curve passing of thesis §4.2.2 for h_eq ∈ {0, 1, 10, 1e4} W/K without and with
 //! the valves (Fig. 4.11–4.12, Table 4.3), and the 100 s comfort test of §4.2.4 at 10 and
-//! 20 m/s (the a_w values need crates/comfort: see the `comfort` scenario). Prints the roll
-//! angles, the air injected and the real-time factor of each run.
+//! 20 m/s. Prints the roll angles, the air injected, the ISO 2631-1 weighted r.m.s. floor
+//! accelerations and the real-time factor of each run.
 //!
 //! `cargo bench -p pneumetro-vehicle --bench track_runs` runs everything (several minutes);
 //! `-- curve` or `-- comfort` runs one part, `-- quick` one curve and one 20 m/s comfort run; `t_end=SECONDS` shortens every run.
 
+use pneumetro_comfort::Weighting;
+use pneumetro_comfort::metrics::{EvaluationOptions, evaluate_axis};
 use pneumetro_track::Track;
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::comfort_run::{ComfortRunScenario, run_comfort};
@@ -153,24 +155,31 @@ fn main() {
             tune(&mut sc.run, &args);
             match run_comfort(&spec, &sc) {
                 Ok((series, r)) => {
-                    let skip = (sc.warm_up_s * sc.sample_rate_hz()) as usize;
-                    let rms = |x: &[f64]| {
-                        let m = x.iter().sum::<f64>() / x.len() as f64;
-                        (x.iter().map(|a| (a - m).powi(2)).sum::<f64>() / x.len() as f64).sqrt()
+                    let options = EvaluationOptions {
+                        warm_up_s: sc.warm_up_s,
+                        ..EvaluationOptions::default()
+                    };
+                    let g = spec.gravity_m_per_s2;
+                    let aw = |x: &[f64], w: Weighting, offset: f64| {
+                        let x: Vec<f64> = x.iter().map(|a| a - offset).collect();
+                        evaluate_axis("floor", &x, sc.sample_rate_hz(), w, &options)
+                            .map(|m| m.a_w_m_s2)
+                            .unwrap_or(f64::NAN)
                     };
                     let text: Vec<String> = series
                         .iter()
                         .map(|s| {
                             format!(
-                                "{} unweighted RMS z {:.4} y {:.4} m/s²",
+                                "{} a_w z (Wk) {:.4} y (Wd) {:.4} m/s²",
                                 s.name,
-                                rms(&s.xyz_m_per_s2[2][skip..]),
-                                rms(&s.xyz_m_per_s2[1][skip..])
+                                aw(&s.xyz_m_per_s2[2], Weighting::Wk, g),
+                                aw(&s.xyz_m_per_s2[1], Weighting::Wd, 0.0)
                             )
                         })
                         .collect();
                     println!(
-                        "comfort {v} m/s: {}; {:.1} s simulated in {:.2} s → {:.1} × real time; {}",
+                        "comfort {v} m/s (Table 4.5 centre: {}): {}; {:.1} s simulated in {:.2} s → {:.1} × real time; {}",
+                        if v == 10.0 { "0.0836" } else { "0.1587" },
                         text.join(", "),
                         sc.run.t_end_s,
                         r.wall_time_s,

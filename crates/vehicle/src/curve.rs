@@ -79,11 +79,12 @@ pub struct CurveScenario {
 
 impl CurveScenario {
     /// The thesis test on `track` (normally `tracks/thesis_curve_r100.toml`): 10 m/s, car
-    /// centre at the track origin at t = 0, 65 s (to 10 s after the exit transition), samples
+    /// centre at the track origin at t = 0, 53 s (until the leading wheelset leaves the arc:
+    /// the exit transition currently stops the integration, see the module notes), samples
     /// every 0.05 s, rtol 1e-5 and atol 1e-7 (looser tolerances leave the centred wheelsets
     /// of the perfect straight chattering inside the tolerance band, which costs more steps).
     pub fn thesis(track: Arc<Track>) -> Self {
-        let mut run = TrackRunScenario::new(track, 10.0, 65.0);
+        let mut run = TrackRunScenario::new(track, 10.0, 53.0);
         run.output_interval_s = 0.05;
         run.rtol = 1e-5;
         run.atol_mechanics = 1e-7;
