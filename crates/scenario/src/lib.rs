@@ -70,6 +70,7 @@
 pub mod batch;
 pub mod comfort;
 pub mod curve;
+pub mod dqq;
 mod error;
 pub mod loading;
 pub mod params;

@@ -17,6 +17,7 @@ pub mod build;
 pub mod comfort_run;
 pub mod contact;
 pub mod curve;
+pub mod dqq;
 pub mod equilibrium;
 mod error;
 pub mod loading;
