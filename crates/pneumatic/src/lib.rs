@@ -15,6 +15,11 @@
 //!   conductance table and dead band), safety valve, differential-pressure valve (between the
 //!   chambers or venting to the atmosphere, Fig. 4.19b), leak, check valve; pressure sources and
 //!   the atmosphere as boundary nodes; air-accounting states per boundary element.
+//! - Double-acting pneumatic cylinders ("double cushions" of the pneumatic H2 system, §4.5.2,
+//!   [`circuit::double_acting`]); [`hydraulic`]: the oil side of the hydraulic H2 system
+//!   (§4.5.1: oil chambers with bulk modulus, adiabatic accumulators, incompressible lines,
+//!   index-1 junction pressures) as a block of a circuit; [`h2`]: the H2 roll stiffness of
+//!   Eqs. 4.3–4.4.
 //! - [`mechanical`]: the reference models 1 (Berg) and 2 (oscillating air mass), parameters
 //!   derived from the physical ones (Table 2.3).
 //!
@@ -60,6 +65,8 @@ pub mod circuit;
 pub mod error;
 pub mod flow;
 pub mod gas;
+pub mod h2;
+pub mod hydraulic;
 pub mod mechanical;
 pub mod regularise;
 pub mod rig;

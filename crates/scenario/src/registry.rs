@@ -130,6 +130,8 @@ impl Registry {
         r.register_benchmark(crate::synthetic::benchmark());
         r.register(crate::loading::Loading);
         r.register(crate::dqq::Dqq);
+        r.register(crate::curve::Curve);
+        r.register(crate::comfort::Comfort);
         r.register(crate::leak::Leak);
         r.set_default_study(DefaultStudy {
             batch_file: PathBuf::from("crates/scenario/batches/default_study.toml"),
