@@ -96,16 +96,8 @@ impl CircuitEdits {
         })?;
         let mut table = match (&entry.circuit_file, &entry.circuit) {
             (Some(f), None) => {
-                let path = spec.folder.join(f);
-                let text = std::fs::read_to_string(&path).map_err(|e| VehicleError::Io {
-                    file: path.display().to_string(),
-                    message: e.to_string(),
-                })?;
-                text.parse::<toml::Table>()
-                    .map_err(|e| VehicleError::Parse {
-                        file: path.display().to_string(),
-                        message: e.to_string(),
-                    })?
+                // the circuit file with its `extends` chain resolved
+                crate::spec::read_with_extends(&spec.folder.join(f))?
             }
             (None, Some(t)) => t.clone(),
             _ => {

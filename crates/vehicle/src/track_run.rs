@@ -126,46 +126,12 @@ pub enum TrackRunError {
 /// The vehicle file with the levelling and safety valves removed from its circuit (thesis
 /// Fig. 4.11: "levelling and safety valves are disconnected"); the circuit is inlined.
 pub fn without_valves(spec: &VehicleSpec) -> Result<VehicleSpec, TrackRunError> {
-    let file = spec.file.clone();
-    let entry = spec.pneumatic.as_ref().ok_or_else(|| {
-        VehicleError::invalid(&file, "pneumatic", "the vehicle has no [pneumatic] section")
-    })?;
-    let mut table = match (&entry.circuit_file, &entry.circuit) {
-        (Some(f), None) => {
-            let path = spec.folder.join(f);
-            let text = std::fs::read_to_string(&path).map_err(|e| {
-                VehicleError::invalid(
-                    &file,
-                    "pneumatic, field circuit_file",
-                    format!("{}: {e}", path.display()),
-                )
-            })?;
-            text.parse::<toml::Table>().map_err(|e| {
-                VehicleError::invalid(
-                    &file,
-                    "pneumatic, field circuit_file",
-                    format!("{}: {e}", path.display()),
-                )
-            })?
-        }
-        (None, Some(t)) => t.clone(),
-        _ => {
-            return Err(VehicleError::invalid(
-                &file,
-                "pneumatic",
-                "give exactly one of circuit_file and circuit",
-            )
-            .into());
-        }
+    let edits = crate::dqq::CircuitEdits {
+        levelling_valves: false,
+        safety_valves: false,
+        ..Default::default()
     };
-    table.remove("levelling_valve");
-    table.remove("safety_valve");
-    let mut out = spec.clone();
-    out.pneumatic = Some(crate::spec::PneumaticEntry {
-        circuit_file: None,
-        circuit: Some(table),
-    });
-    Ok(out)
+    Ok(edits.apply(spec)?)
 }
 
 /// S1002 wheels of the vehicle's nominal radius on 60E1 rails inclined 1:40.

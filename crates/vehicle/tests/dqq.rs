@@ -93,3 +93,28 @@ fn circuit_edits_reject_a_negative_leak() {
     let e = edits.apply(&reference()).unwrap_err().to_string();
     assert!(e.contains("leak"), "{e}");
 }
+
+#[test]
+fn circuit_edits_read_circuits_written_over_base_files() {
+    // metro_pipe_ch3's circuit `extends` the four-point circuit (vehicles/circuits/): the edit
+    // must see the base file's valves and compile without them.
+    let spec = VehicleSpec::from_file(Path::new(concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../vehicles/metro_pipe_ch3.toml"
+    )))
+    .unwrap();
+    let edited = CircuitEdits::no_valves().apply(&spec).unwrap();
+    let table = edited.pneumatic.as_ref().unwrap().circuit.as_ref().unwrap();
+    assert!(table.get("extends").is_none());
+    assert!(table.get("pipe").is_some() || table.get("chamber").is_some());
+    for key in ["levelling_valve", "safety_valve", "differential_valve"] {
+        assert!(table.get(key).is_none(), "{key} left in the edited circuit");
+    }
+    let sc = DqqScenario {
+        t_end_s: 0.5,
+        output_interval_s: 0.1,
+        circuit: CircuitEdits::no_valves(),
+        ..Default::default()
+    };
+    run_dqq(&spec, &sc).unwrap();
+}
