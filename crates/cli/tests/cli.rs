@@ -166,10 +166,10 @@ fn batch_without_a_file_plans_the_default_study() {
     let o = pneumetro(&dir, &["batch", "--dry-run"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let text = stdout(&o);
-    for scenario in ["loading-", "dqq-", "leak-"] {
+    for scenario in ["loading-", "dqq-", "leak-", "curve-", "comfort-"] {
         assert!(text.contains(scenario), "no {scenario} run in:\n{text}");
     }
-    assert_eq!(text.lines().count(), 12, "{text}");
+    assert_eq!(text.lines().count(), 22, "{text}");
 }
 
 #[test]
