@@ -5,14 +5,12 @@
 //! pressures, the wheel forces Q and Y and Y/Q, and the air injected by the levelling valves
 //! during the curve entry (from the start to the end of the constant-radius arc).
 //!
-//! Known limitation: in the arc the relative yaw coordinates of every body drift together
-//! (≈ −0.13 rad after 25 s in the arc with FASTSIM, μ = 0.3) while the lateral positions stay
-//! steady, and shortly after the leading bogie enters the exit transition a wheelset leaves the
-//! contact tables (y = 15 mm) and the integration stops. The cause is not found yet (the track
-//! geometry is consistent: heading = direction of the centre line); the wheel forces Y in the
-//! arc are the most exposed to it, the carbody roll and the air consumption, set by the
-//! centrifugal load on the air springs, the least. The scenario's default run ends when the
-//! leading wheelset leaves the arc.
+//! The car runs at the prescribed speed: its body is held to its track frame along the track
+//! (see [`crate::track_run`]), which supplies the traction against the curving resistance of
+//! the creep forces. (A car left free along the track slows down in the arc, falls behind its
+//! track frames and every body's yaw relative to its frame then drifts as −Δx/R.) The
+//! scenario's default run ends when the leading wheelset leaves the arc, where the curve
+//! quantities are taken; longer runs go through the exit transition and the final straight.
 
 use crate::VehicleSpec;
 use crate::track_run::{
@@ -79,9 +77,8 @@ pub struct CurveScenario {
 
 impl CurveScenario {
     /// The thesis test on `track` (normally `tracks/thesis_curve_r100.toml`): 10 m/s, car
-    /// centre at the track origin at t = 0, 53 s (until the leading wheelset leaves the arc:
-    /// the exit transition currently stops the integration, see the module notes), samples
-    /// every 0.05 s, rtol 1e-5 and atol 1e-7 (looser tolerances leave the centred wheelsets
+    /// centre at the track origin at t = 0, 53 s (until the leading wheelset leaves the arc),
+    /// samples every 0.05 s, rtol 1e-5 and atol 1e-7 (looser tolerances leave the centred wheelsets
     /// of the perfect straight chattering inside the tolerance band, which costs more steps).
     pub fn thesis(track: Arc<Track>) -> Self {
         let mut run = TrackRunScenario::new(track, 10.0, 53.0);

@@ -205,6 +205,7 @@ fn build(
             track: sc.track.clone(),
             progression: Progression::uniform(sc.start_m, speed),
             contact: Some(Arc::new(contact)),
+            extensions: vec![speed_hold()],
             ..Default::default()
         },
     )?;
@@ -215,6 +216,49 @@ fn build(
         },
     )?;
     Ok(VehicleDae::new(vehicle, sec))
+}
+
+/// Longitudinal stiffness of the speed hold, N/m: 1.4 kN of curving resistance on R = 100 m
+/// (μ = 0.3) deflects it by 0.7 mm.
+pub const SPEED_HOLD_STIFFNESS_N_PER_M: f64 = 2.0e6;
+/// Longitudinal damping of the speed hold, N·s/m (about half the critical damping of the
+/// 17 t car body on the hold alone).
+pub const SPEED_HOLD_DAMPING_N_S_PER_M: f64 = 2.0e5;
+
+/// The run is at constant speed (thesis §4.2.2: "a 10 m/s constant speed"): the track frames
+/// move at the prescribed speed and the car body is held to its own track frame along the
+/// track by a longitudinal spring-damper (`carbody.speed_hold`, stiffness and damping along
+/// the track only) that supplies the traction against the running resistance. Without it the
+/// car is free along the track, the curving resistance of the creep forces decelerates it and
+/// it falls behind its track frames (≈ 13 m after 25 s in the R = 100 m arc): every body then
+/// sits on the tangent of its frame and its yaw relative to the frame grows as −Δx/R.
+fn speed_hold() -> crate::build::ModelExtension {
+    use pneumetro_multibody::BodyPoint;
+    use pneumetro_multibody::forces::{Bushing, PointPair};
+    use pneumetro_multibody::spatial::Vec3;
+    Arc::new(|mb: &mut pneumetro_multibody::ModelBuilder| {
+        let tree = mb.tree();
+        let car = tree
+            .id("carbody")
+            .ok_or_else(|| "the speed hold needs a body named `carbody`".to_string())?;
+        let frame = tree
+            .id(&crate::build::track_frame_name("carbody"))
+            .filter(|&f| tree.body(car).parent == f)
+            .ok_or_else(|| "the speed hold needs a track joint on `carbody`".to_string())?;
+        // the car origin's place in its track frame at q = 0
+        let at = tree.body(car).parent_m_joint.pos;
+        mb.add_force(Box::new(Bushing::new(
+            "carbody.speed_hold",
+            PointPair {
+                a: BodyPoint::new(frame, at),
+                b: BodyPoint::new(car, Vec3::zeros()),
+            },
+            Vec3::new(SPEED_HOLD_STIFFNESS_N_PER_M, 0.0, 0.0),
+            Vec3::new(SPEED_HOLD_DAMPING_N_S_PER_M, 0.0, 0.0),
+            Vec3::zeros(),
+        )));
+        Ok(())
+    })
 }
 
 /// Indices of the reported quantities in the state or the force-element outputs.

@@ -125,3 +125,52 @@ fn with_valves_the_roll_is_reduced_and_air_use_grows_with_heat_transfer() {
         assert!(w[1] > w[0], "air injected must grow with h_eq: {air:?}");
     }
 }
+
+#[test]
+fn in_the_steady_arc_every_body_keeps_its_yaw_relative_to_its_track_frame() {
+    // Constant speed (thesis §4.2.2: "a 10 m/s constant speed"). In the constant-radius arc a
+    // car curving steadily is at rest relative to its track frames, which turn at Ω = V/R: the
+    // yaw of every body relative to its own frame must stay constant (zero relative yaw rate),
+    // and so must the car's place along the track. A car free along the track is slowed by
+    // the curving resistance of the creep forces, falls behind its frames and its relative
+    // yaw then drifts as −Δx/R (here −0.02 rad between 8 s and 16 s).
+    use pneumetro_vehicle::curve::CurveSetup;
+    let mut sc = CurveScenario::thesis(short_curve());
+    sc.run.valves = false;
+    sc.run.t_end_s = 16.0;
+    let setup = CurveSetup::new(&spec(), &sc).unwrap();
+    let names = [
+        "carbody.yaw_rad",
+        "bogie_front.yaw_rad",
+        "bogie_rear.yaw_rad",
+        "wheelset_front_1.yaw_rad",
+        "wheelset_rear_2.yaw_rad",
+    ];
+    let idx: Vec<usize> = names
+        .iter()
+        .map(|n| setup.run.channel(n).unwrap())
+        .collect();
+    // car centre in the arc from 3 s; its leading wheelset leaves it at 17.4 s
+    assert!(setup.timing.arc_start_s < 4.0 && setup.timing.arc_end_s > 17.0);
+    let mut at = [Vec::new(), Vec::new()];
+    let res = setup.run.run(&mut |t, row| {
+        for (k, tk) in [8.0, 16.0].into_iter().enumerate() {
+            if (t - tk).abs() < 1e-9 {
+                at[k] = idx.iter().map(|&i| row[i]).collect();
+            }
+        }
+        Ok(())
+    });
+    res.unwrap();
+    for (k, n) in names.iter().enumerate() {
+        let (a, b) = (at[0][k], at[1][k]);
+        println!("{n}: {a:.6} rad at 8 s, {b:.6} rad at 16 s");
+        assert!(
+            (b - a).abs() < 1e-3,
+            "{n} drifts in the arc: {a} rad at 8 s, {b} rad at 16 s"
+        );
+        // steady angles of attack stay at the scale of the wheel/rail clearance over a
+        // wheelbase (tens of mrad), nowhere near the 0.1 rad of a car left behind
+        assert!(b.abs() < 0.03, "{n}: {b} rad");
+    }
+}
