@@ -160,7 +160,7 @@ impl Registry {
         );
         r.plan(
             "compare",
-            &format!("the morphology comparison (thesis Table 4.8) needs {vehicle} and the dqq, curve and comfort scenarios"),
+            "a single-command morphology comparison with its own table (thesis Table 4.8) needs a scenario in crates/scenario that runs dqq, curve and comfort per vehicle; meanwhile `pneumetro batch crates/scenario/batches/compare.toml` runs them as a batch",
         );
         r
     }
