@@ -16,10 +16,11 @@
 use crate::contact::WheelRailContact;
 use crate::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
 use crate::loading::{SampleSink, absolute_tolerances};
-use crate::secondary::{PneumaticOptions, PneumaticSecondary, PortState, Secondary};
+use crate::sampled_run::{AirColumns, push_circuit_log, start_solver};
+use crate::secondary::{PneumaticOptions, PneumaticSecondary};
 use crate::spec::PneumaticEntry;
 use crate::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
-use pneumetro_dae::{Bdf, Dae, SolverOptions, SolverStats, Tolerance};
+use pneumetro_dae::{Dae, SolverOptions, SolverStats, Tolerance};
 use pneumetro_multibody::force_element_outputs;
 use pneumetro_multibody::track::Progression;
 use pneumetro_track::rig::RampShape;
@@ -531,15 +532,7 @@ impl DqqSetup {
         for &o in &self.bumpstop_outputs {
             row.push(ws.data.outputs[o]);
         }
-        let so = dae.secondary_offset();
-        let ports = PortState {
-            z: &ws.z,
-            zdot: &ws.zdot,
-            lever: &ws.lever,
-        };
-        dae.secondary()
-            .log_values(&y[so..], &ports, &mut ws.secondary, circuit_log);
-        row.extend(circuit_log.iter().copied());
+        push_circuit_log(dae, y, ws, circuit_log, row);
         Ok(())
     }
 
@@ -559,13 +552,8 @@ impl DqqSetup {
                 message: e.to_string(),
             }
         };
-        let mut solver = Bdf::new(dae, opts).map_err(fail(0.0))?;
-        solver.init(0.0, &eq.y, &eq.yp).map_err(fail(0.0))?;
-        dae.init_modes(0.0, &eq.y, solver.workspace_mut())
-            .map_err(|e| DqqError::Solver {
-                t: 0.0,
-                message: e.to_string(),
-            })?;
+        let mut solver = start_solver(dae, opts, &eq.y, &eq.yp)
+            .map_err(|message| DqqError::Solver { t: 0.0, message })?;
         // the ramp's ends (jumps of the rail acceleration) are known times: stop there
         let corners = if sc.rig_height_m != 0.0 {
             vec![sc.rig_start_s, sc.rig_end_s]
@@ -576,19 +564,12 @@ impl DqqSetup {
         let n_circuit = circuit.log_channels().len();
         let mut circuit_log = vec![0.0; n_circuit];
         let mut row = Vec::with_capacity(self.channels.len());
-        let base = self.channels.len() - n_circuit;
-        let idx = |name: &str| circuit.log_channel_index(name).map(|i| base + i);
-        let (supplied, exhausted, stored) = (
-            idx("air.supplied_kg"),
-            idx("air.exhausted_kg"),
-            idx("air.stored_kg"),
-        );
-        let pick = |row: &[f64], i: Option<usize>| i.map(|i| row[i]).unwrap_or(f64::NAN);
+        let air = AirColumns::new(circuit, self.channels.len());
         let nw = self.wheels.len();
         let dqq_cols = 1 + nw..1 + 2 * nw;
         self.record(0.0, &eq.y, &mut ws, &mut row, &mut circuit_log)?;
         on_sample(0.0, &row).map_err(|m| DqqError::Solver { t: 0.0, message: m })?;
-        let stored0 = pick(&row, stored);
+        let stored0 = air.stored(&row);
         let mut per_wheel = vec![0.0f64; nw];
         let (mut dqq_max, mut dqq_t) = (0.0f64, 0.0);
         let n_out = (sc.t_end_s / sc.output_interval_s).round().max(1.0) as usize;
@@ -635,9 +616,9 @@ impl DqqSetup {
             dqq_max_per_wheel: per_wheel,
             dqq_max,
             dqq_max_time_s: dqq_t,
-            air_injected_kg: pick(&row, supplied),
-            air_exhausted_kg: pick(&row, exhausted),
-            air_stored_kg: [stored0, pick(&row, stored)],
+            air_injected_kg: air.supplied(&row),
+            air_exhausted_kg: air.exhausted(&row),
+            air_stored_kg: [stored0, air.stored(&row)],
             stats: solver.stats(),
             wall_time_s: wall,
             t_end_s: sc.t_end_s,

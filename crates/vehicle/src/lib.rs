@@ -23,6 +23,7 @@ mod error;
 pub mod leak;
 pub mod loading;
 pub mod modes;
+mod sampled_run;
 pub mod secondary;
 pub mod spec;
 pub mod track_run;

@@ -13,9 +13,10 @@
 //! the ingress, back toward the door in proportion to the load leaving during the exit.
 
 use crate::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
-use crate::secondary::{PneumaticOptions, PneumaticSecondary, PortState, Secondary};
+use crate::sampled_run::{AirColumns, push_circuit_log, start_solver};
+use crate::secondary::{PneumaticOptions, PneumaticSecondary};
 use crate::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
-use pneumetro_dae::{Bdf, Dae, SolverOptions, SolverStats, Tolerance};
+use pneumetro_dae::{Dae, SolverOptions, SolverStats, Tolerance};
 use pneumetro_multibody::force_element_outputs;
 use pneumetro_multibody::forces::{AppliedLoad, LoadDirection, Table1D};
 use pneumetro_multibody::spatial::Vec3;
@@ -362,15 +363,7 @@ impl LoadingSetup {
         for &o in &self.bumpstop_outputs {
             row.push(ws.data.outputs[o]);
         }
-        let so = dae.secondary_offset();
-        let ports = PortState {
-            z: &ws.z,
-            zdot: &ws.zdot,
-            lever: &ws.lever,
-        };
-        dae.secondary()
-            .log_values(&y[so..], &ports, &mut ws.secondary, circuit_log);
-        row.extend(circuit_log.iter().copied());
+        push_circuit_log(dae, y, ws, circuit_log, row);
         Ok(())
     }
 
@@ -392,13 +385,8 @@ impl LoadingSetup {
                 message: e.to_string(),
             }
         };
-        let mut solver = Bdf::new(dae, opts).map_err(fail(0.0))?;
-        solver.init(0.0, &eq.y, &eq.yp).map_err(fail(0.0))?;
-        dae.init_modes(0.0, &eq.y, solver.workspace_mut())
-            .map_err(|e| LoadingError::Solver {
-                t: 0.0,
-                message: e.to_string(),
-            })?;
+        let mut solver = start_solver(dae, opts, &eq.y, &eq.yp)
+            .map_err(|message| LoadingError::Solver { t: 0.0, message })?;
         // the load's corners are known times: stop there so that no step straddles a kink
         let corners = [
             sc.ingress_end_s,
@@ -410,20 +398,13 @@ impl LoadingSetup {
         let n_circuit = circuit.log_channels().len();
         let mut circuit_log = vec![0.0; n_circuit];
         let mut row = Vec::with_capacity(self.channels.len());
-        let base = self.channels.len() - n_circuit;
-        let idx = |name: &str| circuit.log_channel_index(name).map(|i| base + i);
-        let (supplied, exhausted, stored) = (
-            idx("air.supplied_kg"),
-            idx("air.exhausted_kg"),
-            idx("air.stored_kg"),
-        );
+        let air = AirColumns::new(circuit, self.channels.len());
         let nz = vehicle.air_springs.len();
         let bump0 = 2 + nz + vehicle.levers.len() + self.cb_coords.len();
         let bump = bump0..bump0 + self.bumpstop_outputs.len();
-        let pick = |row: &[f64], i: Option<usize>| i.map(|i| row[i]).unwrap_or(f64::NAN);
         self.record(0.0, &eq.y, &mut ws, &mut row, &mut circuit_log)?;
         on_sample(0.0, &row).map_err(|m| LoadingError::Solver { t: 0.0, message: m })?;
-        let stored0 = pick(&row, stored);
+        let stored0 = air.stored(&row);
         let (mut zmin, mut zmax, mut bump_max) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
         let n_out = (sc.t_end_s / sc.output_interval_s).round() as usize;
         let start = Instant::now();
@@ -462,9 +443,9 @@ impl LoadingSetup {
         }
         let wall = start.elapsed().as_secs_f64();
         Ok(LoadingRun {
-            air_injected_kg: pick(&row, supplied),
-            air_exhausted_kg: pick(&row, exhausted),
-            air_stored_kg: [stored0, pick(&row, stored)],
+            air_injected_kg: air.supplied(&row),
+            air_exhausted_kg: air.exhausted(&row),
+            air_stored_kg: [stored0, air.stored(&row)],
             bellows_displacement_min_m: zmin,
             bellows_displacement_max_m: zmax,
             bumpstop_force_max_n: bump_max,

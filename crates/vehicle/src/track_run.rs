@@ -11,9 +11,10 @@
 
 use crate::contact::WheelRailContact;
 use crate::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
-use crate::secondary::{PneumaticOptions, PneumaticSecondary, PortState, Secondary};
+use crate::sampled_run::{AirColumns, push_circuit_log, start_solver};
+use crate::secondary::{PneumaticOptions, PneumaticSecondary};
 use crate::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
-use pneumetro_dae::{Bdf, Dae, SolverOptions, SolverStats, Tolerance};
+use pneumetro_dae::{Dae, SolverOptions, SolverStats, Tolerance};
 use pneumetro_multibody::track::Progression;
 use pneumetro_multibody::{body_accelerations, crba, force_element_outputs, point_acceleration};
 use pneumetro_track::Track;
@@ -434,15 +435,7 @@ impl TrackRunSetup {
                 row.extend([f.x, f.y, f.z]);
             }
         }
-        let so = dae.secondary_offset();
-        let ports = PortState {
-            z: &ws.z,
-            zdot: &ws.zdot,
-            lever: &ws.lever,
-        };
-        dae.secondary()
-            .log_values(&y[so..], &ports, &mut ws.secondary, circuit_log);
-        row.extend(circuit_log.iter().copied());
+        push_circuit_log(dae, y, ws, circuit_log, row);
         Ok(())
     }
 
@@ -472,25 +465,13 @@ impl TrackRunSetup {
         }
         let mut opts = SolverOptions::with_tolerances(sc.rtol, Tolerance::PerComponent(atol));
         opts.max_steps = 100_000_000;
-        let mut solver = Bdf::new(dae, opts).map_err(fail(0.0))?;
-        solver.init(0.0, &self.y0, &self.yp0).map_err(fail(0.0))?;
-        dae.init_modes(0.0, &self.y0, solver.workspace_mut())
-            .map_err(|e| TrackRunError::Solver {
-                t: 0.0,
-                message: e.to_string(),
-            })?;
+        let mut solver = start_solver(dae, opts, &self.y0, &self.yp0)
+            .map_err(|message| TrackRunError::Solver { t: 0.0, message })?;
         let mut ws = dae.workspace();
         let n_circuit = circuit.log_channels().len();
         let mut circuit_log = vec![0.0; n_circuit];
         let mut row = Vec::with_capacity(self.channels.len());
-        let base = self.channels.len() - n_circuit;
-        let idx = |name: &str| circuit.log_channel_index(name).map(|i| base + i);
-        let (supplied, exhausted, stored) = (
-            idx("air.supplied_kg"),
-            idx("air.exhausted_kg"),
-            idx("air.stored_kg"),
-        );
-        let pick = |row: &[f64], i: Option<usize>| i.map(|i| row[i]).unwrap_or(f64::NAN);
+        let air = AirColumns::new(circuit, self.channels.len());
         self.record(
             0.0,
             &self.y0,
@@ -500,7 +481,7 @@ impl TrackRunSetup {
             &mut circuit_log,
         )?;
         on_sample(0.0, &row).map_err(|m| TrackRunError::Solver { t: 0.0, message: m })?;
-        let stored0 = pick(&row, stored);
+        let stored0 = air.stored(&row);
         let n_out = (sc.t_end_s / sc.output_interval_s).round().max(1.0) as usize;
         let start = Instant::now();
         let mut y = vec![0.0; dae.dim()];
@@ -518,9 +499,9 @@ impl TrackRunSetup {
         }
         let wall = start.elapsed().as_secs_f64();
         Ok(TrackRunResult {
-            air_injected_kg: pick(&row, supplied),
-            air_exhausted_kg: pick(&row, exhausted),
-            air_stored_kg: [stored0, pick(&row, stored)],
+            air_injected_kg: air.supplied(&row),
+            air_exhausted_kg: air.exhausted(&row),
+            air_stored_kg: [stored0, air.stored(&row)],
             stats: solver.stats(),
             wall_time_s: wall,
         })
