@@ -1,13 +1,14 @@
 //! ΔQ/Q twist test (thesis §4.2.1, Fig. 4.8; results §4.3.4, Figs. 4.16–4.18): the car stands
 //! on its rails (wheel/rail contact, the wheel loads Q are the multipliers of the normal-contact
 //! constraints), the right rail under the front bogie is raised by 50 mm between 5 s and 10 s
-//! and then held. The thesis ramp is linear (Fig. 4.8b); here it is the C¹ smoothstep
-//! 3τ² − 2τ³ over the same interval, because a step in the velocity of a rail under a
-//! constraint contact is an impulse (the index-reduced contact constraint has no consistent
-//! state across it). Both ramps are quasi-static for the car (5 s against a body bounce
-//! period near 1 s); the peak lift speed is 15 mm/s instead of 10 mm/s. Reported per wheel: ΔQ/Q(t) = (Q(t) − Q₀)/Q₀ (Eq. 4.2) with Q₀ the
-//! load at the static equilibrium, and its maximum magnitude over wheels and time, to compare
-//! with the EN 14363 limit 0.6.
+//! and then held. The ramp is linear as in the thesis (Fig. 4.8b, 10 mm/s), or optionally the
+//! C¹ smoothstep 3τ² − 2τ³ over the same interval (peak 15 mm/s). Under a rigid (constraint)
+//! contact the velocity step of the linear ramp is an impact: the integration stops exactly
+//! at both ends of the ramp and restarts from the post-impact state, the velocities projected
+//! onto the new velocity constraints by the contact impulse (M Δv = Gᵀ Λ, G (v + Δv) + ∂h/∂t = 0,
+//! the classical impact law of a perfectly plastic rigid contact). Reported per wheel:
+//! ΔQ/Q(t) = (Q(t) − Q₀)/Q₀ (Eq. 4.2) with Q₀ the load at the static equilibrium, and its
+//! maximum magnitude over wheels and time, to compare with the EN 14363 limit 0.6.
 //!
 //! The same standing car (without the rig motion) carries the failure cases of §4.3.5 (see
 //! [`crate::leak`]): [`CircuitEdits`] removes valves or adds leaks to the vehicle's circuit
@@ -16,11 +17,12 @@
 use crate::contact::WheelRailContact;
 use crate::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
 use crate::loading::{SampleSink, absolute_tolerances};
-use crate::sampled_run::{AirColumns, push_circuit_log, start_solver};
+use crate::sampled_run::{AirColumns, PneumaticDae, push_circuit_log, start_solver};
 use crate::secondary::{PneumaticOptions, PneumaticSecondary};
 use crate::spec::PneumaticEntry;
 use crate::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
-use pneumetro_dae::{Dae, SolverOptions, SolverStats, Tolerance};
+use nalgebra::{DMatrix, DVector};
+use pneumetro_dae::{Bdf, Dae, SolverOptions, SolverStats, Tolerance};
 use pneumetro_multibody::force_element_outputs;
 use pneumetro_multibody::track::Progression;
 use pneumetro_track::rig::RampShape;
@@ -171,6 +173,9 @@ pub struct DqqScenario {
     pub rig_end_s: f64,
     /// Lift of the right rail under the front bogie, m (thesis: 50 mm; 0: no rig motion).
     pub rig_height_m: f64,
+    /// Shape of the lift in time: [`RampShape::Linear`] (thesis Fig. 4.8b) or
+    /// [`RampShape::Smooth`].
+    pub ramp: RampShape,
     /// Track abscissa of the car's reference point, m. The lifted stretch spans 3 m to 7 m
     /// ahead of it (the front bogie of the reference car is 5 m ahead, its wheelsets 1 m either
     /// side), as in `tracks/thesis_twist_rig.toml`.
@@ -191,6 +196,7 @@ impl Default for DqqScenario {
             rig_start_s: 5.0,
             rig_end_s: 10.0,
             rig_height_m: 0.05,
+            ramp: RampShape::Linear,
             position_m: 15.0,
             circuit: CircuitEdits::default(),
             output_interval_s: 0.1,
@@ -237,8 +243,8 @@ impl DqqScenario {
     }
 
     /// The rig: a straight track 15 m longer than the car position, the right rail lifted
-    /// over [position + 3, position + 7] m by a smoothstep ramp in time (Fig. 4.8b, see the
-    /// module documentation).
+    /// over [position + 3, position + 7] m by the ramp in time (Fig. 4.8b, see the module
+    /// documentation).
     pub fn track(&self) -> Result<Track, String> {
         let track = Track::straight(self.position_m + 15.0);
         if self.rig_height_m == 0.0 {
@@ -252,7 +258,7 @@ impl DqqScenario {
                 ramp_m: 0.0,
                 time_s: vec![self.rig_start_s, self.rig_end_s],
                 displacement_m: vec![0.0, self.rig_height_m],
-                shape: RampShape::Smooth,
+                shape: self.ramp,
             })
             .map_err(|e| format!("twist rig: {e}"))
     }
@@ -260,7 +266,10 @@ impl DqqScenario {
     /// Lift of the rig at time `t`, m.
     pub fn rig_displacement_m(&self, t: f64) -> f64 {
         let tau = ((t - self.rig_start_s) / (self.rig_end_s - self.rig_start_s)).clamp(0.0, 1.0);
-        tau * tau * (3.0 - 2.0 * tau) * self.rig_height_m
+        match self.ramp {
+            RampShape::Linear => tau * self.rig_height_m,
+            RampShape::Smooth => tau * tau * (3.0 - 2.0 * tau) * self.rig_height_m,
+        }
     }
 }
 
@@ -507,7 +516,8 @@ impl DqqSetup {
     ) -> Result<(), DqqError> {
         let dae = &self.dae;
         let model = &dae.vehicle().model;
-        dae.ports(t, y, ws).map_err(|e| DqqError::Solver {
+        // the valve and bumpstop modes of the state (the flows of the log are gated by them)
+        dae.init_modes(t, y, ws).map_err(|e| DqqError::Solver {
             t,
             message: e.to_string(),
         })?;
@@ -536,6 +546,63 @@ impl DqqSetup {
         Ok(())
     }
 
+    /// Restarts the integration at its current time t from the post-impact state of a jump of
+    /// the rail velocity at t: the contact impulse Λ changes the velocities by Δv with
+    /// M Δv = Gᵀ Λ and G (v + Δv) + ∂h/∂t(t⁺) = 0 (M the mass matrix, G the constraint
+    /// Jacobian, both read from the residual: ∂r_v/∂v' and ∂r_hv/∂v); the coordinate rates
+    /// follow (q' = v). Forces, accelerations and pneumatic states are continuous across the
+    /// impact and are left to the first step.
+    fn restart_after_impact(&self, solver: &mut Bdf<&PneumaticDae>) -> Result<(), String> {
+        let dae = &self.dae;
+        let model = &dae.vehicle().model;
+        let (nv, nc) = (model.nv(), model.nc());
+        let lay = *dae.layout();
+        let t = solver.t();
+        // the rail velocity just after the jump
+        let t_after = t + 1e-9 * t.abs().max(1.0);
+        let mut y = solver.y().to_vec();
+        let mut yp = solver.yp().to_vec();
+        let n = y.len();
+        let ws = solver.workspace_mut();
+        let mut r0 = vec![0.0; n];
+        let mut r = vec![0.0; n];
+        let err = |e: pneumetro_dae::EvalError| format!("impact restart: {e}");
+        dae.residual(t_after, &y, &yp, ws, &mut r0).map_err(err)?;
+        let mut kkt = DMatrix::<f64>::zeros(nv + nc, nv + nc);
+        let mut rhs = DVector::<f64>::zeros(nv + nc);
+        for j in 0..nv {
+            // r_hv = G v + ∂h/∂t is linear in v, r_v = M v' + … is linear in v'
+            let dv = 1e-3;
+            y[lay.v + j] += dv;
+            dae.residual(t_after, &y, &yp, ws, &mut r).map_err(err)?;
+            y[lay.v + j] -= dv;
+            for i in 0..nc {
+                let g = (r[lay.lambda + i] - r0[lay.lambda + i]) / dv;
+                kkt[(nv + i, j)] = g;
+                kkt[(j, nv + i)] = -g;
+            }
+            let da = 1.0;
+            yp[lay.v + j] += da;
+            dae.residual(t_after, &y, &yp, ws, &mut r).map_err(err)?;
+            yp[lay.v + j] -= da;
+            for i in 0..nv {
+                kkt[(i, j)] = (r[lay.v + i] - r0[lay.v + i]) / da;
+            }
+        }
+        for i in 0..nc {
+            rhs[nv + i] = -r0[lay.lambda + i];
+        }
+        let x = kkt
+            .full_piv_lu()
+            .solve(&rhs)
+            .ok_or("impact restart: singular impact equations (mass matrix and constraints)")?;
+        for j in 0..nv {
+            y[lay.v + j] += x[j];
+            yp[lay.q + j] += x[j];
+        }
+        solver.reinit(t, &y, &yp).map_err(|e| e.to_string())
+    }
+
     /// Integrates the run; `on_sample(t, values)` receives every sample (values in the order of
     /// [`DqqSetup::channels`]) as soon as it is computed. Returns the summary quantities.
     pub fn run(&self, on_sample: &mut SampleSink<'_>) -> Result<DqqRun, DqqError> {
@@ -554,7 +621,9 @@ impl DqqSetup {
         };
         let mut solver = start_solver(dae, opts, &eq.y, &eq.yp)
             .map_err(|message| DqqError::Solver { t: 0.0, message })?;
-        // the ramp's ends (jumps of the rail acceleration) are known times: stop there
+        // the ramp's ends (jumps of the rail velocity or acceleration) are known times: stop
+        // there; after a velocity jump, restart from the post-impact state
+        let impacts = sc.ramp == RampShape::Linear;
         let corners = if sc.rig_height_m != 0.0 {
             vec![sc.rig_start_s, sc.rig_end_s]
         } else {
@@ -577,18 +646,18 @@ impl DqqSetup {
         let mut next_corner = 0;
         for k in 1..=n_out {
             let t_out = (k as f64 * sc.output_interval_s).min(sc.t_end_s);
-            while next_corner < corners.len() && corners[next_corner] <= solver.t() + 1e-12 {
+            while next_corner < corners.len() && corners[next_corner] <= t_out + 1e-12 {
+                let tc = corners[next_corner];
                 next_corner += 1;
+                if tc > solver.t() + 1e-12 {
+                    solver.set_stop_time(tc).map_err(fail(solver.t()))?;
+                    solver.solve_to(tc).map_err(fail(solver.t()))?;
+                }
+                if impacts {
+                    self.restart_after_impact(&mut solver)
+                        .map_err(|message| DqqError::Solver { t: tc, message })?;
+                }
             }
-            if next_corner < corners.len()
-                && corners[next_corner] <= t_out
-                && corners[next_corner] > solver.t()
-            {
-                solver
-                    .set_stop_time(corners[next_corner])
-                    .map_err(fail(solver.t()))?;
-            }
-            solver.solve_to(t_out).map_err(fail(solver.t()))?;
             if solver.t() < t_out - 1e-12 {
                 solver.solve_to(t_out).map_err(fail(solver.t()))?;
             }
