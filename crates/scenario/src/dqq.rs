@@ -13,6 +13,7 @@ use pneumetro_output::csv::{Column, TimeHistoryCsv};
 use pneumetro_output::log::{GroupedChannels, LogSchema, McapLog, SolverStatsRecord};
 use pneumetro_output::plot::{self, Axes, Series};
 use pneumetro_output::{RunStatus, SolverTotals, Summary};
+use pneumetro_track::rig::RampShape;
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::dqq::{
     CircuitEdits, DqqError, DqqRun, DqqScenario, DqqSetup, EN14363_DQQ_LIMIT,
@@ -51,6 +52,21 @@ const RIG_END: ParameterSpec = ParameterSpec::positive(
     1e5,
 )
 .with_default(ParamDefault::Number(10.0));
+
+const RIG_RAMP: ParameterSpec = ParameterSpec::choice(
+    "rig_ramp",
+    "time shape of the rail lift: linear (thesis Fig. 4.8b; the integration restarts from the post-impact state at both velocity steps) or smooth (smoothstep 3τ² − 2τ³, no velocity step)",
+    &["linear", "smooth"],
+)
+.with_default(ParamDefault::Text("linear"));
+
+/// The ramp shape named by a `rig_ramp` value.
+pub(crate) fn ramp_shape(ramp: &str) -> RampShape {
+    match ramp {
+        "smooth" => RampShape::Smooth,
+        _ => RampShape::Linear,
+    }
+}
 
 /// The circuit edits named by a `valves` value.
 pub(crate) fn valve_edits(valves: &str) -> CircuitEdits {
@@ -182,6 +198,7 @@ impl ScenarioRunner for Dqq {
             RIG_HEIGHT,
             RIG_START,
             RIG_END,
+            RIG_RAMP,
         ]
     }
     fn run(&self, run: &ResolvedRun, out: &OutputDir) -> Result<Summary, RunError> {
@@ -196,6 +213,7 @@ impl ScenarioRunner for Dqq {
             rig_height_m: run.number("rig_height_m")?,
             rig_start_s: run.number("rig_start_s")?,
             rig_end_s: run.number("rig_end_s")?,
+            ramp: ramp_shape(run.text("rig_ramp")?),
             circuit: valve_edits(run.text("valves")?),
             ..Default::default()
         };
