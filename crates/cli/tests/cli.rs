@@ -173,17 +173,15 @@ fn batch_without_a_file_plans_the_default_study() {
 }
 
 #[test]
-fn commands_without_their_physics_say_so_and_exit_with_1() {
-    let dir = scratch("not-available");
-    let args = ["run", "compare", "--out", "o"];
+fn compare_is_a_scenario_that_checks_its_parameters() {
+    // `run compare` runs the morphology batch (see crates/scenario/tests/compare.rs for a
+    // quick run); a bad value is refused before any run starts
+    let dir = scratch("compare");
+    let args = ["run", "compare", "--set", "jobs=-1", "--out", "o"];
     let o = pneumetro(&dir, &args);
-    assert_eq!(code(&o), 1, "{args:?}");
+    assert_eq!(code(&o), 2, "{args:?}");
     let e = stderr(&o);
-    assert!(e.contains("not available in this build: "), "{args:?}: {e}");
-    assert!(
-        e.contains("crates/"),
-        "{args:?} must say what is missing: {e}"
-    );
+    assert!(e.contains("jobs"), "{args:?} must name the parameter: {e}");
     assert!(!dir.join("o").exists());
 }
 

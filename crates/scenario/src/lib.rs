@@ -69,6 +69,7 @@
 
 pub mod batch;
 pub mod comfort;
+pub mod compare;
 pub mod curve;
 pub mod dqq;
 mod error;

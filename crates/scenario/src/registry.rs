@@ -133,6 +133,7 @@ impl Registry {
         r.register(crate::curve::Curve);
         r.register(crate::comfort::Comfort);
         r.register(crate::leak::Leak);
+        r.register(crate::compare::Compare);
         r.set_default_study(DefaultStudy {
             batch_file: PathBuf::from("crates/scenario/batches/default_study.toml"),
             out_dir: PathBuf::from("results/default_study"),
@@ -157,10 +158,6 @@ impl Registry {
         r.plan(
             "leak",
             &format!("the leak failure sweep (thesis §4.3.5) needs {vehicle}"),
-        );
-        r.plan(
-            "compare",
-            "a single-command morphology comparison with its own table (thesis Table 4.8) needs a scenario in crates/scenario that runs dqq, curve and comfort per vehicle; meanwhile `pneumetro batch crates/scenario/batches/compare.toml` runs them as a batch",
         );
         r
     }
