@@ -1,4 +1,4 @@
-//! Monolithic DAE against co-simulation (thesis §1.3: SIMPACK and Simulink exchanging z, ż,
+//! Monolithic DAE against co-simulation (thesis §4.1.4: SIMPACK and Simulink exchanging z, ż,
 //! the levers and the bellows forces every 1 ms), on the ΔQ/Q twist test of §4.2.1 with all
 //! valves and h_eq = 0 (the thesis's run: 50 mm lift of the front-right rail from 5 s to 10 s,
 //! 60 s simulated, during which the safety valves keep the car oscillating, Fig. 4.18; sampled

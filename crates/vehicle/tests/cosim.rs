@@ -1,7 +1,7 @@
 //! The co-simulation (mechanics and pneumatics integrated apart, exchanging every H) converges
 //! toward the monolithic solution as H shrinks: an explicit zero-order-hold coupling is first
 //! order in H, so the deviation from a tight-tolerance monolithic reference must fall from
-//! H = 5 ms to H = 1 ms (thesis §1.3 uses 1 ms). Short ΔQ/Q twist (thesis §4.2.1, all valves,
+//! H = 5 ms to H = 1 ms (thesis §4.1.4 uses 1 ms). Short ΔQ/Q twist (thesis §4.2.1, all valves,
 //! h_eq 0): a 50 mm lift over 1 s, so that the levelling valves and the coupling work.
 
 use pneumetro_vehicle::VehicleSpec;

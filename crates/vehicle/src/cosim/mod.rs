@@ -1,12 +1,16 @@
-//! Co-simulation of the car, for comparison with the monolithic DAE (thesis §1.3: the thesis
-//! couples SIMPACK (mechanics) and Simulink (pneumatics), exchanging the bellows displacement
-//! z, its rate ż, the valve lever displacements and the bellows forces every 1 ms).
+//! Co-simulation of the car, for comparison with the monolithic DAE (thesis §1.2.2 and §4.1.4:
+//! the thesis couples SIMPACK (mechanics) and Simulink (pneumatics), exchanging the bellows
+//! displacement z, its rate ż, the valve lever displacements and the bellows forces every 1 ms).
 //!
 //! The assembled [`VehicleDae`] is cut at its air-spring ports into a mechanical subsystem
 //! (multibody and wheel/rail; the bellows forces held constant over each exchange interval,
 //! zero-order hold) and a pneumatic subsystem (every circuit state; z and the levers held or
 //! extrapolated linearly, ż held), see [`parts`]. Each is integrated by its own BDF instance,
-//! which keeps its history across the exchanges and stops exactly at each exchange time.
+//! which keeps its history across the exchanges and stops exactly at each exchange time (the
+//! thesis's integrators, Dormand–Prince in Simulink and DASSL-based SODASRT in SIMPACK, ran
+//! with inner steps equal to the 1 ms exchange step, §4.1.4; here the inner steps are adaptive
+//! within each exchange interval, so that the difference from the monolithic solution is the
+//! coupling error and not an integration error).
 //!
 //! The exchange is explicit Jacobi (no iteration, as the SIMPACK–Simulink coupling): at each
 //! exchange time t_n both subsystems hand over their outputs at t_n, then both integrate
@@ -41,7 +45,7 @@ impl Default for CosimOptions {
     fn default() -> Self {
         Self {
             exchange_interval_s: 1e-3,
-            extrapolation: PortExtrapolation::Linear,
+            extrapolation: PortExtrapolation::Hold,
             rtol: 1e-4,
         }
     }

@@ -13,11 +13,12 @@ use pneumetro_multibody::{Data, force_element_roots, forward_kinematics, handle_
 /// How the pneumatic subsystem sees the kinematics between two exchanges.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
 pub enum PortExtrapolation {
-    /// z, ż and the levers held at their values of the last exchange (zero-order hold).
+    /// z, ż and the levers held at their values of the last exchange (zero-order hold, as the
+    /// thesis's SIMAT coupling with inner steps equal to the exchange step).
+    #[default]
     Hold,
     /// z and the levers extrapolated linearly with the rates of the last exchange
     /// (z(t) = z_n + ż_n (t − t_n)), ż held.
-    #[default]
     Linear,
 }
 
