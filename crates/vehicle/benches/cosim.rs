@@ -8,6 +8,7 @@
 //!
 //! Run with `cargo bench -p pneumetro-vehicle --bench cosim`.
 
+use pneumetro_track::rig::RampShape;
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::cosim::study::{CosimStudy, StudyRun, deviation};
 use pneumetro_vehicle::cosim::{CosimOptions, PortExtrapolation};
@@ -26,6 +27,8 @@ fn main() {
         rig_start_s: 5.0,
         rig_end_s: 10.0,
         output_interval_s: 0.01,
+        // smooth lift: the explicit exchange has no impact restart (CosimStudy::new)
+        ramp: RampShape::Smooth,
         ..Default::default()
     };
     println!(

@@ -4,6 +4,7 @@
 //! H = 5 ms to H = 1 ms (thesis §4.1.4 uses 1 ms). Short ΔQ/Q twist (thesis §4.2.1, all valves,
 //! h_eq 0): a 50 mm lift over 1 s, so that the levelling valves and the coupling work.
 
+use pneumetro_track::rig::RampShape;
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::cosim::study::{CosimStudy, deviation};
 use pneumetro_vehicle::cosim::{CosimOptions, PortExtrapolation};
@@ -23,6 +24,8 @@ fn cosimulation_converges_to_the_monolithic_solution_as_the_exchange_shrinks() {
         rig_start_s: 0.5,
         rig_end_s: 1.5,
         output_interval_s: 0.01,
+        // smooth lift: the explicit exchange has no impact restart (CosimStudy::new)
+        ramp: RampShape::Smooth,
         ..Default::default()
     };
     let study = CosimStudy::new(&spec, &sc).unwrap();

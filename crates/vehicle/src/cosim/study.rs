@@ -11,6 +11,7 @@ use crate::secondary::{PortState, Secondary};
 use crate::{VehicleError, VehicleSpec};
 use pneumetro_dae::{Dae, SolverOptions, SolverStats, Tolerance};
 use pneumetro_multibody::force_element_outputs;
+use pneumetro_track::rig::RampShape;
 use std::time::Instant;
 
 /// Why a comparison run failed.
@@ -33,6 +34,11 @@ pub enum StudyError {
         /// Message.
         message: String,
     },
+    /// The scenario's rig ramp cannot be co-simulated.
+    #[error(
+        "the co-simulation study needs ramp = Smooth: the linear ramp's velocity steps are impacts that only the monolithic run restarts from (crate::dqq)"
+    )]
+    LinearRamp,
 }
 
 /// The compared quantities on the sampling grid.
@@ -227,7 +233,13 @@ pub struct CosimStudy {
 impl CosimStudy {
     /// Builds the car and its equilibrium. The run length and the rig times of `scenario`
     /// should be whole multiples of the exchange intervals that will be compared.
+    /// The rig must use the smooth ramp ([`RampShape::Smooth`]): the linear ramp's velocity
+    /// steps need the impact restart of the monolithic ΔQ/Q run, which the explicit exchange has
+    /// no counterpart for.
     pub fn new(spec: &VehicleSpec, scenario: &DqqScenario) -> Result<Self, StudyError> {
+        if scenario.ramp != RampShape::Smooth {
+            return Err(StudyError::LinearRamp);
+        }
         Ok(Self {
             setup: DqqSetup::new(spec, scenario)?,
         })
