@@ -16,7 +16,10 @@ fn main() {
         ))
     });
     let t_end: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(60.0);
-    let rtol: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(1e-4);
+    let rtol: f64 = args
+        .next()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(DqqScenario::default().rtol);
     let spec = VehicleSpec::from_file(&vehicle).unwrap_or_else(|e| {
         eprintln!("{e}");
         std::process::exit(2)

@@ -179,7 +179,14 @@ pub struct DqqScenario {
     pub circuit: CircuitEdits,
     /// Sampling interval of the results, s.
     pub output_interval_s: f64,
-    /// Relative tolerance of the integrator.
+    /// Relative tolerance of the integrator (default 1e-5). It must keep the chamber masses
+    /// and internal energies, hence the pressures, below the regularisation of the √Δp orifice
+    /// laws (the circuit's `dp_small_pa`, 10 Pa by default, i.e. 2.5e-5 of the 4 bar absolute
+    /// bellows pressure): at 1e-4 the error test tolerates pressure errors of 40 Pa, the BDF
+    /// predictor of the standing car lands on the √Δp branch of the bellows–tank orifice,
+    /// where Newton's correction flips the sign of the flow at every iteration (convergence
+    /// rate ≈ 1 even with a fresh Jacobian), and about every other step fails. At 1e-5 the
+    /// 60 s twist test takes 6–40× less wall time with the same ΔQ/Q.
     pub rtol: f64,
 }
 
@@ -194,7 +201,7 @@ impl Default for DqqScenario {
             position_m: 15.0,
             circuit: CircuitEdits::default(),
             output_interval_s: 0.1,
-            rtol: 1e-4,
+            rtol: 1e-5,
         }
     }
 }

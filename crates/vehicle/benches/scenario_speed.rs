@@ -1,0 +1,159 @@
+//! Real-time factor (simulated seconds per wall second, one core) of every full-car scenario
+//! on the reference car (`vehicles/metro_reference.toml`) with the scenario defaults, and the
+//! result each one reports, to check that a speed change leaves the results alone:
+//!
+//! - ΔQ/Q twist test (thesis §4.2.1), all valves and no valves, 60 s: ΔQ/Q max;
+//! - one leak point (§4.3.5, C = 1e-9 m³/(s·Pa), 120 s): unloading of the leaking corner;
+//! - loading/unloading in station (§4.2.3, 180 s, h_eq = 10 W/K): air injected;
+//! - curve R 100 m at 10 m/s (§4.2.2, valves, h_eq = 10 W/K): roll angle and air injected;
+//! - comfort on the ORE low-level track at 20 m/s with FASTSIM (§4.2.4, 105 s): a_w z centre.
+//!
+//! Targets (issue 6): ≥ 50× for comfort at 20 m/s, ≥ 100× for the others.
+//!
+//! Baseline before the tolerance change of the standing car (commit 493569e, one core of the
+//! 2-core CI machine, shared): dqq all valves 3.6×, no valves 15×; leak 2–5×; loading 60–130×;
+//! curve 27–37×; comfort 20 m/s 7–10×.
+//!
+//! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
+//! name parts to run only those: `-- dqq leak loading curve comfort`.
+
+use pneumetro_vehicle::VehicleSpec;
+use pneumetro_vehicle::comfort_run::{ComfortRunScenario, run_comfort};
+use pneumetro_vehicle::curve::{CurveScenario, run_curve};
+use pneumetro_vehicle::dqq::{CircuitEdits, DqqScenario, DqqSetup};
+use pneumetro_vehicle::leak::{LeakScenario, run_leak};
+use pneumetro_vehicle::loading::{LoadingScenario, run_loading};
+use std::path::Path;
+use std::sync::Arc;
+
+fn root(p: &str) -> String {
+    format!("{}/../../{p}", env!("CARGO_MANIFEST_DIR"))
+}
+
+fn line(name: &str, simulated_s: f64, wall_s: f64, result: &str, stats: &impl std::fmt::Display) {
+    println!(
+        "{name:28} {:8.1} × real time ({simulated_s:.0} s in {wall_s:.2} s); {result}; {stats}",
+        simulated_s / wall_s
+    );
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args()
+        .skip(1)
+        .filter(|a| a != "--bench")
+        .collect();
+    let want = |p: &str| args.is_empty() || args.iter().any(|a| a == p);
+    let spec = VehicleSpec::from_file(Path::new(&root("vehicles/metro_reference.toml")))
+        .expect("reference vehicle");
+    if want("dqq") {
+        for (label, circuit, reference) in [
+            ("dqq all valves", CircuitEdits::default(), 0.422),
+            ("dqq no valves", CircuitEdits::no_valves(), 0.152),
+        ] {
+            let sc = DqqScenario {
+                circuit,
+                ..Default::default()
+            };
+            match DqqSetup::new(&spec, &sc).and_then(|s| s.run(&mut |_, _| Ok(()))) {
+                Ok(r) => line(
+                    label,
+                    r.t_end_s,
+                    r.wall_time_s,
+                    &format!("ΔQ/Q max {:.4} (main: {reference})", r.dqq_max),
+                    &r.stats,
+                ),
+                Err(e) => println!("{label}: failed: {e}"),
+            }
+        }
+    }
+    if want("leak") {
+        let sc = LeakScenario::default();
+        match run_leak(&spec, &sc) {
+            Ok(p) => line(
+                "leak C = 1e-9",
+                p.run.t_end_s,
+                p.run.wall_time_s,
+                &format!("unloading {:.4}, regime {:?}", p.unloading, p.regime),
+                &p.run.stats,
+            ),
+            Err(e) => println!("leak: failed: {e}"),
+        }
+    }
+    if want("loading") {
+        let sc = LoadingScenario {
+            heat_transfer_w_per_k: Some(10.0),
+            ..Default::default()
+        };
+        match run_loading(&spec, &sc) {
+            Ok(r) => line(
+                "loading h_eq 10",
+                r.times.last().copied().unwrap_or(0.0),
+                r.wall_time_s,
+                &format!("air injected {:.4} kg", r.air_injected_kg),
+                &r.stats,
+            ),
+            Err(e) => println!("loading: failed: {e}"),
+        }
+    }
+    if want("curve") {
+        let track = Arc::new(
+            pneumetro_track::Track::from_file(root("tracks/thesis_curve_r100.toml"))
+                .expect("curve track"),
+        );
+        let mut sc = CurveScenario::thesis(track);
+        sc.run.heat_transfer_w_per_k = Some(10.0);
+        match run_curve(&spec, &sc) {
+            Ok((s, r)) => line(
+                "curve R100 valves h_eq 10",
+                sc.run.t_end_s,
+                r.wall_time_s,
+                &format!(
+                    "roll max {:.4} rad, air injected {:.4} kg (main: 0.0181)",
+                    s.roll_angle_max_rad, s.air_injected_kg
+                ),
+                &r.stats,
+            ),
+            Err(e) => println!("curve: failed: {e}"),
+        }
+    }
+    if want("comfort") {
+        let track = Arc::new(
+            pneumetro_track::Track::from_file(root("tracks/thesis_comfort_ore_low.toml"))
+                .expect("comfort track"),
+        );
+        let sc = ComfortRunScenario::thesis(track, 20.0, 100.0);
+        match run_comfort(&spec, &sc) {
+            Ok((series, r)) => {
+                let options = pneumetro_comfort::metrics::EvaluationOptions {
+                    warm_up_s: sc.warm_up_s,
+                    ..Default::default()
+                };
+                let g = spec.gravity_m_per_s2;
+                let aw: Vec<String> = series
+                    .iter()
+                    .map(|s| {
+                        let z: Vec<f64> = s.xyz_m_per_s2[2].iter().map(|a| a - g).collect();
+                        let a = pneumetro_comfort::metrics::evaluate_axis(
+                            "floor",
+                            &z,
+                            sc.sample_rate_hz(),
+                            pneumetro_comfort::Weighting::Wk,
+                            &options,
+                        )
+                        .map(|m| m.a_w_m_s2)
+                        .unwrap_or(f64::NAN);
+                        format!("{} {a:.4}", s.name)
+                    })
+                    .collect();
+                line(
+                    "comfort 20 m/s FASTSIM",
+                    sc.run.t_end_s,
+                    r.wall_time_s,
+                    &format!("a_w z (Wk) {} m/s² (main centre: 0.0570)", aw.join(", ")),
+                    &r.stats,
+                );
+            }
+            Err(e) => println!("comfort: failed: {e}"),
+        }
+    }
+}
