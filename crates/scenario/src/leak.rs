@@ -1,9 +1,14 @@
-//! `leak`: simple-leakage failure sweep (thesis §4.3.5, Figs. 4.20–4.21). The physics lives in
-//! `pneumetro_vehicle::leak`. One run simulates one leak size (`leak_sonic_conductance`; a
-//! batch sweeps the list) or, without it, the built-in list of sizes; `summary.json` carries
-//! per point `sonic_conductance`, `unloading` (steady front-right wheel unloading,
-//! (Q₀ − Q̄)/Q₀) and `regime` (valve_compensating / oscillating / on_bumpstop /
-//! differential_valve_open, zones A–D of Fig. 4.21). Files: `leak_points.csv`, `unloading.svg`
+//! `leak`: failure modes of the front-right air spring of the standing car (thesis §4.3.5). The
+//! physics lives in `pneumetro_vehicle::leak`. `failure = "leak"` (default) is the
+//! simple-leakage sweep of Figs. 4.20–4.21: one run simulates one leak size
+//! (`leak_sonic_conductance`; a batch sweeps the list) or, without it, the built-in list of
+//! sizes; `summary.json` carries per point `sonic_conductance`, `unloading` (steady front-right
+//! wheel unloading, (Q₀ − Q̄)/Q₀) and `regime` (valve_compensating / oscillating / on_bumpstop /
+//! differential_valve_open, zones A–D of Fig. 4.21). `failure = "valve_stuck_admission"` (the
+//! front-right levelling valve stuck in admission) and `failure = "deflated_bellows"` (the
+//! front-right bellows burst, the corner on its emergency spring) run one point each. Every
+//! point also carries the unloading of each wheel, the bellows pressures, the valve flows and
+//! whether the safety and differential valves act. Files: `leak_points.csv`, `unloading.svg`
 //! (Fig. 4.20), the time histories of every point in `time_history.csv` (column `point`) and
 //! the MCAP log (one topic group per point).
 
@@ -18,7 +23,10 @@ use pneumetro_output::plot::{self, Axes, Series};
 use pneumetro_output::{RunStatus, SolverTotals, Summary, Value};
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::dqq::{DqqError, DqqScenario};
-use pneumetro_vehicle::leak::{DEFAULT_CONDUCTANCES, LeakScenario, classify, leak_setup};
+use pneumetro_vehicle::leak::{
+    DEFAULT_CONDUCTANCES, Failure, LeakPoint, LeakScenario, classify, failure_conductance,
+    leak_setup,
+};
 
 /// The leak failure sweep.
 pub struct Leak;
@@ -30,6 +38,12 @@ const WINDOW: ParameterSpec = ParameterSpec::positive(
     1e5,
 )
 .with_default(ParamDefault::Number(15.0));
+const FAILURE: ParameterSpec = ParameterSpec::choice(
+    "failure",
+    "failure of the front-right air spring: leak (ISO 6358 leak to the atmosphere, Fig. 4.20), valve_stuck_admission (levelling valve stuck in admission), deflated_bellows (burst bellows, the corner on its emergency spring)",
+    &Failure::NAMES,
+)
+.with_default(ParamDefault::Text("leak"));
 
 impl ScenarioRunner for Leak {
     fn name(&self) -> &'static str {
@@ -50,15 +64,24 @@ impl ScenarioRunner for Leak {
             known::RTOL.with_default(ParamDefault::Number(1e-4)),
             WINDOW,
             VALVES,
+            FAILURE,
         ]
     }
     fn run(&self, run: &ResolvedRun, out: &OutputDir) -> Result<Summary, RunError> {
         let vehicle = run.vehicle_file()?;
         let spec =
             VehicleSpec::from_file(&vehicle.path).map_err(|e| run_error(DqqError::Vehicle(e)))?;
-        let list: Vec<f64> = match run.optional_number("leak_sonic_conductance") {
-            Some(c) => vec![c],
-            None => DEFAULT_CONDUCTANCES.to_vec(),
+        let failure_name = run.text("failure")?;
+        let failure = Failure::from_name(failure_name).ok_or_else(|| {
+            run_error(DqqError::Parameter(format!(
+                "failure = `{failure_name}` must be one of {}",
+                Failure::NAMES.join(", ")
+            )))
+        })?;
+        let list: Vec<f64> = match (failure, run.optional_number("leak_sonic_conductance")) {
+            (Failure::Leak, Some(c)) => vec![c],
+            (Failure::Leak, None) => DEFAULT_CONDUCTANCES.to_vec(),
+            (_, _) => vec![0.0],
         };
         let car = DqqScenario {
             heat_transfer_w_per_k: Some(run.number("heat_transfer_w_per_k")?),
@@ -74,11 +97,17 @@ impl ScenarioRunner for Leak {
             .iter()
             .map(|&c| LeakScenario {
                 car: car.clone(),
+                failure,
                 conductance_m3_per_s_pa: c,
                 window_s: window,
                 ..Default::default()
             })
             .collect();
+        let conductances = scenarios
+            .iter()
+            .map(|sc| failure_conductance(&spec, sc))
+            .collect::<Result<Vec<_>, _>>()
+            .map_err(run_error)?;
         let setups = scenarios
             .iter()
             .map(|sc| leak_setup(&spec, sc))
@@ -95,7 +124,11 @@ impl ScenarioRunner for Leak {
             groups.push(GroupedChannels::declare(
                 &mut schema,
                 &prefix,
-                &format!("standing car, leak C = {:e} m³/(s·Pa)", list[k]),
+                &format!(
+                    "standing car, {} C = {:e} m³/(s·Pa)",
+                    failure.name(),
+                    conductances[k]
+                ),
                 s.channels().iter().map(|(n, u)| (n.as_str(), u.as_str())),
             )?);
         }
@@ -118,7 +151,7 @@ impl ScenarioRunner for Leak {
         let mut steps_total = pneumetro_dae::SolverStats::default();
         let mut simulated = 0.0;
         let mut wall = 0.0;
-        for (k, (setup, sc)) in setups.iter().zip(&scenarios).enumerate() {
+        for (k, ((setup, sc), &c)) in setups.iter().zip(&scenarios).zip(&conductances).enumerate() {
             let own = setup.channels();
             let wanted: Vec<usize> = names
                 .iter()
@@ -155,7 +188,7 @@ impl ScenarioRunner for Leak {
             simulated += r.t_end_s;
             wall += r.wall_time_s;
             add_stats(&mut steps_total, &r.stats);
-            let p = classify(sc, r).map_err(run_error)?;
+            let p = classify(sc, c, r).map_err(run_error)?;
             points.push(p);
         }
         csv.finish()?;
@@ -169,6 +202,8 @@ impl ScenarioRunner for Leak {
             ("bumpstop_force_n", "N"),
             ("differential_valve_flow_kg_per_s", "kg/s"),
             ("leak_flow_kg_per_s", "kg/s"),
+            ("levelling_valve_flow_kg_per_s", "kg/s"),
+            ("drift", "1"),
             ("zone", ""),
             ("regime", ""),
         ];
@@ -184,6 +219,8 @@ impl ScenarioRunner for Leak {
                 Cell::Number(p.bumpstop_force_n),
                 Cell::Number(p.differential_flow_kg_per_s),
                 Cell::Number(p.leak_flow_kg_per_s),
+                Cell::Number(p.levelling_flow_kg_per_s),
+                Cell::Number(p.drift),
                 Cell::Text(p.regime.zone()),
                 Cell::Text(p.regime.name()),
             ])?;
@@ -203,30 +240,15 @@ impl ScenarioRunner for Leak {
             },
         )?;
         let mut s = Summary::new();
+        s.set("failure", failure.name());
         if let [p] = points.as_slice() {
-            s.set("sonic_conductance", p.sonic_conductance);
-            s.set("unloading", p.unloading);
-            s.set("regime", p.regime.name());
-            s.set("zone", p.regime.zone());
-            s.set("unloading_max", p.unloading_max);
-            s.set("equivalent_diameter_m", p.equivalent_diameter_m);
-            s.set("leak_flow_kg_per_s", p.leak_flow_kg_per_s);
+            for (k, v) in point_metrics(p) {
+                s.set(&k, v);
+            }
         }
         let list: Vec<Value> = points
             .iter()
-            .map(|p| {
-                let mut o = std::collections::BTreeMap::new();
-                o.insert("sonic_conductance".to_string(), p.sonic_conductance.into());
-                o.insert("unloading".to_string(), p.unloading.into());
-                o.insert("regime".to_string(), p.regime.name().into());
-                o.insert("zone".to_string(), p.regime.zone().into());
-                o.insert("unloading_max".to_string(), p.unloading_max.into());
-                o.insert(
-                    "equivalent_diameter_m".to_string(),
-                    p.equivalent_diameter_m.into(),
-                );
-                Value::Object(o)
-            })
+            .map(|p| Value::Object(point_metrics(p).into_iter().collect()))
             .collect();
         s.set("points", Value::List(list));
         let balance = points
@@ -238,6 +260,53 @@ impl ScenarioRunner for Leak {
         s.set_solver(totals(&steps_total, simulated));
         Ok(s)
     }
+}
+
+/// The named metrics of one point: the sweep's (`sonic_conductance`, `unloading`, `regime`,
+/// ...) and, per wheel and per bellows, `unloading.<wheel>`, `bellows_pressure_pa.<spring>`,
+/// `air_spring_z_m.<spring>`, with `safety_valve_acts` and `differential_valve_acts`.
+fn point_metrics(p: &LeakPoint) -> Vec<(String, Value)> {
+    let mut o: Vec<(String, Value)> = vec![
+        ("sonic_conductance".into(), p.sonic_conductance.into()),
+        ("unloading".into(), p.unloading.into()),
+        ("regime".into(), p.regime.name().into()),
+        ("zone".into(), p.regime.zone().into()),
+        ("unloading_max".into(), p.unloading_max.into()),
+        (
+            "equivalent_diameter_m".into(),
+            p.equivalent_diameter_m.into(),
+        ),
+        ("leak_flow_kg_per_s".into(), p.leak_flow_kg_per_s.into()),
+        (
+            "levelling_valve_flow_kg_per_s".into(),
+            p.levelling_flow_kg_per_s.into(),
+        ),
+        (
+            "differential_valve_flow_kg_per_s".into(),
+            p.differential_flow_kg_per_s.into(),
+        ),
+        ("bumpstop_force_n".into(), p.bumpstop_force_n.into()),
+        ("oscillation_peak_to_peak".into(), p.oscillation.into()),
+        ("drift".into(), p.drift.into()),
+        ("roll_angle_rad".into(), p.roll_rad.into()),
+        ("safety_valve_acts".into(), p.safety_valve_acts().into()),
+        (
+            "differential_valve_acts".into(),
+            p.differential_valve_acts().into(),
+        ),
+        ("air_injected_kg".into(), p.run.air_injected_kg.into()),
+    ];
+    for (prefix, list) in [
+        ("unloading.", &p.wheel_unloading),
+        ("bellows_pressure_pa.", &p.bellows_pressure_pa),
+        ("air_spring_z_m.", &p.air_spring_z_m),
+        ("safety_valve_flow_kg_per_s.", &p.safety_flow_kg_per_s),
+    ] {
+        for v in list {
+            o.push((format!("{prefix}{}", v.name), v.value.into()));
+        }
+    }
+    o
 }
 
 fn add_stats(total: &mut pneumetro_dae::SolverStats, r: &pneumetro_dae::SolverStats) {

@@ -1,15 +1,38 @@
-//! Simple-leakage failure (thesis §4.3.5, Figs. 4.20–4.21): the car stands on level rails, an
-//! ISO 6358 orifice (Eq. 2.36) of sonic conductance C connects the front-right bellows to the
-//! atmosphere from t = 0, and the front-right wheel unloading is measured once the car has
-//! settled. Each point is tagged with the regime it ends in, the zones A–D of Fig. 4.21:
-//! - A, `valve_compensating`: the levelling valve admits what the leak loses, a steady state;
-//! - B, `oscillating`: roll oscillations, the air spring touching its bumpstop intermittently;
-//! - C, `on_bumpstop`: the air spring rests on its bumpstop, the oscillations have vanished;
-//! - D, `differential_valve_open`: the left–right pressure difference of the bogie exceeds the
-//!   differential valve's set point and air flows from the left to the leaking right side.
+//! Failure modes of the standing car (thesis §4.3.5, Figs. 4.20–4.21; UIC 518 failure cases).
+//!
+//! The car stands on level rails and one failure of the front-right air spring is applied from
+//! t = 0 ([`Failure`]); the wheel loads, bellows pressures and valve flows are measured over a
+//! final window once the car has settled.
+//!
+//! Simple leakage ([`Failure::Leak`], Fig. 4.20): an ISO 6358 orifice (Eq. 2.36) of sonic
+//! conductance C connects the front-right bellows to the atmosphere. Each point is tagged with
+//! the regime it ends in, the zones A–D of Fig. 4.21, by these criteria on the final window
+//! (tested in this order; [`classify`]):
+//! - D, `differential_valve_open`: the mean flow of the bogie's differential valve exceeds
+//!   [`DIFFERENTIAL_FLOW_THRESHOLD_KG_PER_S`] — the left–right pressure difference has passed
+//!   its set point and air goes from the left to the leaking right side;
+//! - C, `on_bumpstop`: the leaking spring's bumpstop (emergency spring) carries more than
+//!   [`CONTACT_FORCE_N`] in every sample and the reported wheel load varies by less than
+//!   [`OSCILLATION_THRESHOLD`] of Q₀ peak to peak — resting on it, oscillations vanished;
+//! - B, `oscillating`: the load varies by [`OSCILLATION_THRESHOLD`] or more, or the bumpstop
+//!   is touched in some samples only — roll oscillations, intermittent bumpstop contact;
+//! - A, `valve_compensating`: none of these, a steady state in which the levelling valve
+//!   admits what the leak loses (its mean flow is reported with the leak flow).
+//!
+//! The two other failure cases named in §4.3.5 (the thesis shows no figure for them):
+//! - [`Failure::ValveStuckAdmission`]: the front-right levelling valve is stuck in its
+//!   admission position: its supply port stays at full opening whatever the lever and its
+//!   exhaust port stays closed (an ISO 6358 orifice of the valve's full conductance from its
+//!   source to the bellows replaces it);
+//! - [`Failure::DeflatedBellows`]: the front-right bellows is burst: an orifice of
+//!   [`DEFLATED_CONDUCTANCE`] (25 mm equivalent diameter) to the atmosphere keeps it at
+//!   atmospheric pressure while its levelling valve keeps feeding it, so the car rests on the
+//!   emergency spring (the bumpstop element) of that corner.
 
+use crate::VehicleError;
 use crate::VehicleSpec;
-use crate::dqq::{DqqError, DqqRun, DqqScenario, DqqSetup, LeakEdit};
+use crate::dqq::{CircuitEdits, DqqError, DqqRun, DqqScenario, DqqSetup};
+use crate::spec::PneumaticEntry;
 
 /// Regime a leak point settles in (Fig. 4.21).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -49,29 +72,90 @@ impl LeakRegime {
     }
 }
 
-/// Parameters of one leak point (SI).
+/// The failure applied to the front-right air spring.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
+pub enum Failure {
+    /// Simple leakage of sonic conductance [`LeakScenario::conductance_m3_per_s_pa`] (Fig. 4.20).
+    #[default]
+    Leak,
+    /// Levelling valve stuck in admission (supply port fully open, exhaust closed).
+    ValveStuckAdmission,
+    /// Burst bellows at atmospheric pressure, the corner on its emergency spring.
+    DeflatedBellows,
+}
+
+impl Failure {
+    /// Every failure case, in the order of [`Failure::NAMES`].
+    pub const ALL: [Failure; 3] = [
+        Failure::Leak,
+        Failure::ValveStuckAdmission,
+        Failure::DeflatedBellows,
+    ];
+    /// Names accepted by [`Failure::from_name`].
+    pub const NAMES: [&'static str; 3] = ["leak", "valve_stuck_admission", "deflated_bellows"];
+
+    /// Name used in scenario files and summaries.
+    pub fn name(self) -> &'static str {
+        match self {
+            Failure::Leak => Self::NAMES[0],
+            Failure::ValveStuckAdmission => Self::NAMES[1],
+            Failure::DeflatedBellows => Self::NAMES[2],
+        }
+    }
+    /// The failure called `name`, if any.
+    pub fn from_name(name: &str) -> Option<Self> {
+        Self::ALL.into_iter().find(|f| f.name() == name)
+    }
+}
+
+/// Sonic conductance of the burst bellows' hole, m³/(s·Pa): 25 mm equivalent diameter by
+/// Eq. 2.37, 250 times the levelling valve's full opening (4e-9), so that the valve's
+/// 4.3 g/s raise the bellows pressure by some 20 Pa only: the bellows stays at atmospheric
+/// pressure.
+pub const DEFLATED_CONDUCTANCE: f64 = 1e-6;
+
+/// Differential-valve flow above which zone D is declared, kg/s: 1 % of the 5 g/s point of the
+/// reference circuit's flow table (vehicles/circuits/metro_four_point.toml).
+pub const DIFFERENTIAL_FLOW_THRESHOLD_KG_PER_S: f64 = 5e-5;
+/// Bumpstop force above which the spring is in contact with it, N.
+pub const CONTACT_FORCE_N: f64 = 1.0;
+/// Peak-to-peak variation of the reported wheel load, over Q₀, above which the final window
+/// is oscillating.
+pub const OSCILLATION_THRESHOLD: f64 = 0.01;
+/// Safety-valve flow above which the safety valve is acting, kg/s (0.1 % of its choked flow
+/// of about 0.1 kg/s at 4 bar).
+pub const SAFETY_FLOW_THRESHOLD_KG_PER_S: f64 = 1e-4;
+
+/// Parameters of one failure run (SI).
 #[derive(Clone, Debug, PartialEq)]
 pub struct LeakScenario {
-    /// The standing car (rig height 0; its circuit edits are kept and the leak is added).
+    /// The standing car (rig height 0; its circuit edits are kept and the failure is added).
     pub car: DqqScenario,
-    /// Leaking chamber (thesis: the front-right bellows).
+    /// The failure.
+    pub failure: Failure,
+    /// Failing chamber (thesis: the front-right bellows).
     pub chamber: String,
     /// Wheel whose unloading is reported (the front-right wheel of the leading wheelset).
     pub wheel: String,
-    /// Bumpstop of the leaking air spring.
+    /// Bumpstop (emergency spring) of the failing air spring.
     pub bumpstop: String,
-    /// Differential valve of the leaking bogie.
+    /// Differential valve of the failing bogie.
     pub differential_valve: String,
-    /// ISO 6358 sonic conductance of the leak, m³/(s·Pa).
+    /// ISO 6358 sonic conductance of the leak ([`Failure::Leak`]), m³/(s·Pa).
     pub conductance_m3_per_s_pa: f64,
     /// Length of the final window over which the steady state is measured, s.
     pub window_s: f64,
 }
 
-/// The leak sizes of the default sweep, m³/(s·Pa): from a pin hole (C = 5e-10, 0.56 mm
-/// equivalent diameter by Eq. 2.37) past the levelling valve's full conductance (4e-9, 1.6 mm)
-/// to a hole of 8 mm (1e-7).
-pub const DEFAULT_CONDUCTANCES: [f64; 6] = [5e-10, 2e-9, 8e-9, 2e-8, 5e-8, 1e-7];
+/// The leak sizes of the default sweep, m³/(s·Pa), from a pin hole (C = 5e-10, 0.56 mm
+/// equivalent diameter by Eq. 2.37) to an 8 mm hole (1e-7, the orifice of thesis Fig. 2.21).
+/// The levelling valve fully open passes 4.3 g/s from the 8 bar gauge supply (C = 4e-9); the
+/// leak loses as much from a bellows at 4 bar (abs.) at C ≈ 9e-9, so zone A ends there; the
+/// spring then rests on its bumpstop (zone C) until the right tank pressure is 2.25 bar under
+/// the left one and the differential valve opens (zone D, from C ≈ 3e-8 on our circuit).
+pub const DEFAULT_CONDUCTANCES: [f64; 12] = [
+    5e-10, 1e-9, 2e-9, 4e-9, 6e-9, 8e-9, 1e-8, 1.5e-8, 2e-8, 3e-8, 5e-8, 1e-7,
+];
 
 impl Default for LeakScenario {
     fn default() -> Self {
@@ -82,6 +166,7 @@ impl Default for LeakScenario {
                 output_interval_s: 0.1,
                 ..Default::default()
             },
+            failure: Failure::Leak,
             chamber: "front_right".into(),
             wheel: "wheelset_front_1.right".into(),
             bumpstop: "bumpstop_front_right".into(),
@@ -92,29 +177,78 @@ impl Default for LeakScenario {
     }
 }
 
-/// What one leak point settled to.
+/// Mean over the final window of one named quantity.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NamedValue {
+    /// Name (wheel, chamber or valve).
+    pub name: String,
+    /// Value (unit in the field that holds it).
+    pub value: f64,
+}
+
+/// What one failure run settled to (means over the final window unless said otherwise).
 #[derive(Clone, Debug)]
 pub struct LeakPoint {
-    /// Sonic conductance, m³/(s·Pa).
+    /// The failure.
+    pub failure: Failure,
+    /// Sonic conductance of the leak (the hole of a deflated bellows, the stuck valve's full
+    /// opening), m³/(s·Pa).
     pub sonic_conductance: f64,
     /// Equivalent orifice diameter by thesis Eq. 2.37 ([`equivalent_diameter_m`]), m.
     pub equivalent_diameter_m: f64,
-    /// Unloading of the reported wheel, (Q₀ − Q̄)/Q₀ over the final window.
+    /// Unloading of the reported wheel, (Q₀ − Q̄)/Q₀.
     pub unloading: f64,
     /// Largest unloading in the window.
     pub unloading_max: f64,
-    /// Regime of the final window.
+    /// Regime of the final window (criteria of the module documentation).
     pub regime: LeakRegime,
-    /// Mean leak mass flow in the window, kg/s.
+    /// Unloading (Q₀ − Q̄)/Q₀ of every wheel (negative: the wheel is loaded more).
+    pub wheel_unloading: Vec<NamedValue>,
+    /// Absolute pressure of every air spring's bellows, Pa.
+    pub bellows_pressure_pa: Vec<NamedValue>,
+    /// Air-spring deflection of every air spring (negative: crushed), m.
+    pub air_spring_z_m: Vec<NamedValue>,
+    /// Mean flow of the failure's orifice (leak, hole or stuck admission), kg/s.
     pub leak_flow_kg_per_s: f64,
-    /// Mean bumpstop force of the leaking spring in the window, N.
+    /// Mean supply flow of the failing chamber's levelling valve, kg/s.
+    pub levelling_flow_kg_per_s: f64,
+    /// Mean flow of every safety valve, kg/s.
+    pub safety_flow_kg_per_s: Vec<NamedValue>,
+    /// Mean flow magnitude of every differential valve, kg/s.
+    pub differential_flow_per_valve_kg_per_s: Vec<NamedValue>,
+    /// Mean bumpstop force of the failing spring, N.
     pub bumpstop_force_n: f64,
-    /// Mean differential-valve flow magnitude in the window, kg/s.
+    /// Mean differential-valve flow magnitude of the failing bogie, kg/s.
     pub differential_flow_kg_per_s: f64,
     /// Peak-to-peak of the reported wheel's load in the window, divided by Q₀.
     pub oscillation: f64,
+    /// Change of the reported wheel's load across the window, divided by Q₀ (how far from
+    /// settled the run still is).
+    pub drift: f64,
+    /// Carbody roll angle, rad.
+    pub roll_rad: f64,
     /// The run (with its samples).
     pub run: DqqRun,
+}
+
+impl LeakPoint {
+    /// Whether any safety valve exhausts more than [`SAFETY_FLOW_THRESHOLD_KG_PER_S`].
+    pub fn safety_valve_acts(&self) -> bool {
+        self.safety_flow_kg_per_s
+            .iter()
+            .any(|v| v.value > SAFETY_FLOW_THRESHOLD_KG_PER_S)
+    }
+    /// Whether any differential valve passes more than
+    /// [`DIFFERENTIAL_FLOW_THRESHOLD_KG_PER_S`].
+    pub fn differential_valve_acts(&self) -> bool {
+        self.differential_flow_per_valve_kg_per_s
+            .iter()
+            .any(|v| v.value > DIFFERENTIAL_FLOW_THRESHOLD_KG_PER_S)
+    }
+    /// The value named `name` in `list`.
+    pub fn get(list: &[NamedValue], name: &str) -> Option<f64> {
+        list.iter().find(|v| v.name == name).map(|v| v.value)
+    }
 }
 
 /// Equivalent diameter of the orifice of sonic conductance `c` (m³/(s·Pa)), thesis Eq. 2.37:
@@ -126,7 +260,7 @@ pub fn equivalent_diameter_m(c: f64) -> f64 {
     (4.0 * area / std::f64::consts::PI).sqrt()
 }
 
-/// Runs one leak point.
+/// Runs one failure case.
 pub fn run_leak(spec: &VehicleSpec, sc: &LeakScenario) -> Result<LeakPoint, DqqError> {
     let setup = leak_setup(spec, sc)?;
     let mut times = Vec::new();
@@ -138,10 +272,10 @@ pub fn run_leak(spec: &VehicleSpec, sc: &LeakScenario) -> Result<LeakPoint, DqqE
     })?;
     run.times = times;
     run.samples = samples;
-    classify(sc, run)
+    classify(sc, failure_conductance(spec, sc)?, run)
 }
 
-/// The prepared standing car with the leak of `sc`.
+/// The prepared standing car with the failure of `sc`.
 pub fn leak_setup(spec: &VehicleSpec, sc: &LeakScenario) -> Result<DqqSetup, DqqError> {
     if !(sc.window_s.is_finite() && sc.window_s > 0.0 && sc.window_s < sc.car.t_end_s) {
         return Err(DqqError::Parameter(format!(
@@ -149,17 +283,180 @@ pub fn leak_setup(spec: &VehicleSpec, sc: &LeakScenario) -> Result<DqqSetup, Dqq
             sc.window_s, sc.car.t_end_s
         )));
     }
+    let c = sc.conductance_m3_per_s_pa;
+    if sc.failure == Failure::Leak && !(c.is_finite() && c >= 0.0) {
+        return Err(DqqError::Parameter(format!(
+            "leak sonic conductance {c} m³/(s·Pa) must be finite and ≥ 0"
+        )));
+    }
+    let edited = failure_spec(spec, sc)?;
     let mut car = sc.car.clone();
     car.rig_height_m = 0.0;
-    car.circuit.leaks.push(LeakEdit {
-        chamber: sc.chamber.clone(),
-        conductance_m3_per_s_pa: sc.conductance_m3_per_s_pa,
-    });
-    DqqSetup::new(spec, &car)
+    car.circuit = CircuitEdits::default();
+    DqqSetup::new(&edited, &car)
 }
 
-/// Measures the final window of a run of `sc` (samples kept) and tags its regime.
-pub fn classify(sc: &LeakScenario, run: DqqRun) -> Result<LeakPoint, DqqError> {
+/// The vehicle with the scenario's circuit edits and the failure of `sc` in its circuit
+/// (an inline circuit table).
+pub fn failure_spec(spec: &VehicleSpec, sc: &LeakScenario) -> Result<VehicleSpec, DqqError> {
+    let base = sc.car.circuit.apply(spec)?;
+    let file = base.file.as_str();
+    let entry = base.pneumatic.as_ref().ok_or_else(|| {
+        VehicleError::invalid(file, "pneumatic", "the vehicle has no [pneumatic] section")
+    })?;
+    let mut table = match (&entry.circuit_file, &entry.circuit) {
+        (Some(f), None) => crate::spec::read_with_extends(&base.folder.join(f))?,
+        (None, Some(t)) => t.clone(),
+        _ => {
+            return Err(VehicleError::invalid(
+                file,
+                "pneumatic",
+                "give exactly one of circuit_file and circuit",
+            )
+            .into());
+        }
+    };
+    let invalid =
+        |item: &str, msg: String| DqqError::Vehicle(VehicleError::invalid(file, item, msg));
+    let mut orifice = toml::Table::new();
+    orifice.insert("chamber".into(), sc.chamber.clone().into());
+    match sc.failure {
+        Failure::Leak => {
+            if sc.conductance_m3_per_s_pa == 0.0 {
+                return Ok(with_circuit(&base, table));
+            }
+            orifice.insert("name".into(), format!("leak_{}", sc.chamber).into());
+            orifice.insert(
+                "conductance_m3_per_s_pa".into(),
+                sc.conductance_m3_per_s_pa.into(),
+            );
+        }
+        Failure::DeflatedBellows => {
+            orifice.insert("name".into(), format!("leak_{}", sc.chamber).into());
+            orifice.insert(
+                "conductance_m3_per_s_pa".into(),
+                DEFLATED_CONDUCTANCE.into(),
+            );
+        }
+        Failure::ValveStuckAdmission => {
+            let valves = match table.get_mut("levelling_valve") {
+                Some(toml::Value::Array(a)) => a,
+                _ => {
+                    return Err(invalid(
+                        "pneumatic circuit, levelling_valve",
+                        format!(
+                            "a stuck levelling valve needs a levelling valve on `{}`",
+                            sc.chamber
+                        ),
+                    ));
+                }
+            };
+            let k = valves
+                .iter()
+                .position(|v| v.get("chamber").and_then(|c| c.as_str()) == Some(&sc.chamber))
+                .ok_or_else(|| {
+                    invalid(
+                        "pneumatic circuit, levelling_valve",
+                        format!("no levelling valve on chamber `{}`", sc.chamber),
+                    )
+                })?;
+            let valve = valves.remove(k);
+            let name = valve
+                .get("name")
+                .and_then(|v| v.as_str())
+                .unwrap_or("valve");
+            let source = valve
+                .get("source")
+                .and_then(|v| v.as_str())
+                .ok_or_else(|| invalid("levelling_valve", format!("`{name}` has no source")))?;
+            let full = full_conductance(&valve).ok_or_else(|| {
+                invalid(
+                    "levelling_valve",
+                    format!("`{name}` has no conductance_m3_per_s_pa nor conductance_table"),
+                )
+            })?;
+            orifice.insert("name".into(), format!("stuck_admission_{name}").into());
+            orifice.insert("to".into(), source.into());
+            orifice.insert("conductance_m3_per_s_pa".into(), full.into());
+            if let Some(b) = valve.get("critical_ratio") {
+                orifice.insert("critical_ratio".into(), b.clone());
+            }
+        }
+    }
+    let list = table
+        .entry("leak")
+        .or_insert_with(|| toml::Value::Array(Vec::new()));
+    match list {
+        toml::Value::Array(a) => a.push(toml::Value::Table(orifice)),
+        _ => {
+            return Err(invalid(
+                "pneumatic circuit, field leak",
+                "must be an array of tables".into(),
+            ));
+        }
+    }
+    Ok(with_circuit(&base, table))
+}
+
+/// Largest sonic conductance of a levelling valve's table (its full opening), m³/(s·Pa).
+fn full_conductance(valve: &toml::Value) -> Option<f64> {
+    let num = |v: &toml::Value| v.as_float().or_else(|| v.as_integer().map(|i| i as f64));
+    if let Some(c) = valve.get("conductance_m3_per_s_pa").and_then(num) {
+        return Some(c);
+    }
+    let table = valve.get("conductance_table")?;
+    table
+        .as_table()?
+        .values()
+        .filter_map(|v| v.as_array())
+        .filter(|a| a.iter().all(|x| num(x).is_some_and(|x| x >= 0.0)))
+        .map(|a| a.iter().filter_map(num).fold(0.0, f64::max))
+        .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))))
+}
+
+fn with_circuit(spec: &VehicleSpec, table: toml::Table) -> VehicleSpec {
+    let mut out = spec.clone();
+    out.pneumatic = Some(PneumaticEntry {
+        circuit_file: None,
+        circuit: Some(table),
+    });
+    out
+}
+
+/// Sonic conductance of the failure's orifice in the circuit of `spec` (the leak, the burst
+/// bellows' hole or the stuck valve's full opening), m³/(s·Pa).
+pub fn failure_conductance(spec: &VehicleSpec, sc: &LeakScenario) -> Result<f64, DqqError> {
+    Ok(match sc.failure {
+        Failure::Leak => sc.conductance_m3_per_s_pa,
+        Failure::DeflatedBellows => DEFLATED_CONDUCTANCE,
+        Failure::ValveStuckAdmission => {
+            let edited = failure_spec(spec, sc)?;
+            edited
+                .pneumatic
+                .as_ref()
+                .and_then(|p| p.circuit.as_ref())
+                .and_then(|t| t.get("leak"))
+                .and_then(|l| l.as_array())
+                .and_then(|a| {
+                    a.iter().find(|v| {
+                        v.get("name")
+                            .and_then(|n| n.as_str())
+                            .is_some_and(|n| n.starts_with("stuck_admission_"))
+                    })
+                })
+                .and_then(full_conductance)
+                .unwrap_or(f64::NAN)
+        }
+    })
+}
+
+/// Measures the final window of a run of `sc` (samples kept) and tags its regime;
+/// `conductance_m3_per_s_pa` is that of the failure's orifice ([`failure_conductance`]).
+pub fn classify(
+    sc: &LeakScenario,
+    conductance_m3_per_s_pa: f64,
+    run: DqqRun,
+) -> Result<LeakPoint, DqqError> {
     let col = |name: &str| {
         run.channel(name)
             .ok_or_else(|| DqqError::Parameter(format!("no channel `{name}` in the run")))
@@ -172,17 +469,25 @@ pub fn classify(sc: &LeakScenario, run: DqqRun) -> Result<LeakPoint, DqqError> {
         .position(|w| *w == sc.wheel)
         .ok_or_else(|| DqqError::Parameter(format!("no wheel `{}`", sc.wheel)))?;
     let q0 = run.q0_n[wheel_k];
-    let diff: Vec<usize> = run
-        .channels
-        .iter()
-        .enumerate()
-        .filter(|(_, n)| n.starts_with(&sc.differential_valve) && n.ends_with("mass_flow_kg_per_s"))
-        .map(|(i, _)| i)
-        .collect();
-    let leak_col = run
-        .channels
-        .iter()
-        .position(|n| n.starts_with(&format!("leak_{}", sc.chamber)) && n.ends_with("kg_per_s"));
+    let flows = |prefix: &str, suffix: &str| -> Vec<usize> {
+        run.channels
+            .iter()
+            .enumerate()
+            .filter(|(_, n)| n.starts_with(prefix) && n.ends_with(suffix))
+            .map(|(i, _)| i)
+            .collect()
+    };
+    let diff = flows(
+        &format!("{}.", sc.differential_valve),
+        ".mass_flow_kg_per_s",
+    );
+    let failure_prefix = match sc.failure {
+        Failure::ValveStuckAdmission => "stuck_admission_".to_string(),
+        _ => format!("leak_{}.", sc.chamber),
+    };
+    let leak_col = flows(&failure_prefix, ".mass_flow_kg_per_s")
+        .first()
+        .copied();
     let t0 = run.t_end_s - sc.window_s;
     let window: Vec<&Vec<f64>> = run
         .times
@@ -191,9 +496,22 @@ pub fn classify(sc: &LeakScenario, run: DqqRun) -> Result<LeakPoint, DqqError> {
         .filter(|(t, _)| **t >= t0 - 1e-9)
         .map(|(_, r)| r)
         .collect();
-    let n = window.len().max(1) as f64;
-    let mean = |f: &dyn Fn(&Vec<f64>) -> f64| window.iter().map(|r| f(r)).sum::<f64>() / n;
-    let q_mean = mean(&|r| r[q]);
+    if window.is_empty() {
+        return Err(DqqError::Parameter(format!(
+            "no sample in the final window of {} s",
+            sc.window_s
+        )));
+    }
+    let n = window.len() as f64;
+    let mean_of = |c: usize| window.iter().map(|r| r[c]).sum::<f64>() / n;
+    let abs_mean_of = |cs: &[usize]| {
+        window
+            .iter()
+            .map(|r| cs.iter().map(|&i| r[i].abs()).sum::<f64>())
+            .sum::<f64>()
+            / n
+    };
+    let q_mean = mean_of(q);
     let q_min = window.iter().map(|r| r[q]).fold(f64::INFINITY, f64::min);
     let q_max = window
         .iter()
@@ -202,33 +520,104 @@ pub fn classify(sc: &LeakScenario, run: DqqRun) -> Result<LeakPoint, DqqError> {
     // bumpstop force: compressive contact force, of either sign convention
     let bump_abs: Vec<f64> = window.iter().map(|r| r[bump].abs()).collect();
     let bump_mean = bump_abs.iter().sum::<f64>() / n;
-    let touching = bump_abs.iter().filter(|f| **f > 1.0).count();
-    let diff_flow = mean(&|r| diff.iter().map(|&i| r[i].abs()).sum::<f64>());
-    let leak_flow = leak_col.map(|c| mean(&|r| r[c].abs())).unwrap_or(0.0);
+    let touching = bump_abs.iter().filter(|f| **f > CONTACT_FORCE_N).count();
+    let diff_flow = abs_mean_of(&diff);
+    let leak_flow = leak_col.map(|c| abs_mean_of(&[c])).unwrap_or(0.0);
+    let levelling_flow = flows(
+        &format!("levelling_valve_{}.supply", sc.chamber),
+        ".mass_flow_kg_per_s",
+    )
+    .first()
+    .map(|&c| mean_of(c))
+    .unwrap_or(0.0);
     let oscillation = (q_max - q_min) / q0;
-    // thresholds: a differential-valve flow above 1 % of its 5 g/s point of the reference
-    // circuit; a bumpstop loaded by more than 1 N; oscillations of more than 1 % of Q₀
-    let regime = if sc.conductance_m3_per_s_pa == 0.0 {
+    let drift = (window[window.len() - 1][q] - window[0][q]) / q0;
+    let failing = sc.failure != Failure::Leak || sc.conductance_m3_per_s_pa > 0.0;
+    let regime = if !failing {
         LeakRegime::NoLeak
-    } else if diff_flow > 5e-5 {
+    } else if diff_flow > DIFFERENTIAL_FLOW_THRESHOLD_KG_PER_S {
         LeakRegime::DifferentialValveOpen
-    } else if touching == window.len() && oscillation < 0.01 {
+    } else if touching == window.len() && oscillation < OSCILLATION_THRESHOLD {
         LeakRegime::OnBumpstop
-    } else if touching > 0 || oscillation >= 0.01 {
+    } else if touching > 0 || oscillation >= OSCILLATION_THRESHOLD {
         LeakRegime::Oscillating
     } else {
         LeakRegime::ValveCompensating
     };
+    let wheel_unloading = run
+        .wheels
+        .iter()
+        .zip(&run.q0_n)
+        .filter_map(|(w, &q0w)| {
+            run.channel(&format!("{w}.q_n")).map(|c| NamedValue {
+                name: w.clone(),
+                value: 1.0 - mean_of(c) / q0w,
+            })
+        })
+        .collect();
+    let springs: Vec<String> = run
+        .channels
+        .iter()
+        .filter_map(|n| n.strip_suffix(".z_m"))
+        .filter(|n| *n != "carbody")
+        .map(str::to_string)
+        .collect();
+    let per_spring = |suffix: &str| -> Vec<NamedValue> {
+        springs
+            .iter()
+            .filter_map(|s| {
+                run.channel(&format!("{s}{suffix}")).map(|c| NamedValue {
+                    name: s.clone(),
+                    value: mean_of(c),
+                })
+            })
+            .collect()
+    };
+    let per_valve = |prefix: &str, suffix: &str, group: bool| -> Vec<NamedValue> {
+        let mut out: Vec<NamedValue> = Vec::new();
+        for c in flows(prefix, suffix) {
+            let full = &run.channels[c];
+            let name = if group {
+                full.split('.').next().unwrap_or(full).to_string()
+            } else {
+                full.trim_end_matches(suffix).to_string()
+            };
+            let v = abs_mean_of(&[c]);
+            match out.iter_mut().find(|o| o.name == name) {
+                Some(o) => o.value += v,
+                None => out.push(NamedValue { name, value: v }),
+            }
+        }
+        out
+    };
+    let roll = run
+        .channel("carbody.roll_rad")
+        .map(mean_of)
+        .unwrap_or(f64::NAN);
+    let c = conductance_m3_per_s_pa;
     Ok(LeakPoint {
-        sonic_conductance: sc.conductance_m3_per_s_pa,
-        equivalent_diameter_m: equivalent_diameter_m(sc.conductance_m3_per_s_pa),
+        failure: sc.failure,
+        sonic_conductance: c,
+        equivalent_diameter_m: equivalent_diameter_m(c),
         unloading: 1.0 - q_mean / q0,
         unloading_max: 1.0 - q_min / q0,
         regime,
+        wheel_unloading,
+        bellows_pressure_pa: per_spring(".pressure_pa"),
+        air_spring_z_m: per_spring(".z_m"),
         leak_flow_kg_per_s: leak_flow,
+        levelling_flow_kg_per_s: levelling_flow,
+        safety_flow_kg_per_s: per_valve("safety_valve_", ".mass_flow_kg_per_s", false),
+        differential_flow_per_valve_kg_per_s: per_valve(
+            "differential_valve_",
+            ".mass_flow_kg_per_s",
+            true,
+        ),
         bumpstop_force_n: bump_mean,
         differential_flow_kg_per_s: diff_flow,
         oscillation,
+        drift,
+        roll_rad: roll,
         run,
     })
 }

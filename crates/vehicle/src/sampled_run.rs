@@ -29,6 +29,11 @@ pub(crate) fn start_solver<'a>(
 
 /// Appends the circuit's log values (in the order of its `log_channels`) to `row`, at the
 /// ports of the last `dae.ports` call on `ws`; `circuit_log` is scratch of that length.
+///
+/// `ws` is a recording workspace, not the integrator's: its valve modes (open/closed zones)
+/// are set here from the sign of the root functions at the recorded state, so the logged
+/// valve flows and `*.open` flags are those of the state (a workspace's modes are otherwise
+/// fixed by its first evaluation, and every valve opened later would log a zero flow).
 pub(crate) fn push_circuit_log(
     dae: &PneumaticDae,
     y: &[f64],
@@ -41,12 +46,11 @@ pub(crate) fn push_circuit_log(
         zdot: &ws.zdot,
         lever: &ws.lever,
     };
-    dae.secondary().log_values(
-        &y[dae.secondary_offset()..],
-        &ports,
-        &mut ws.secondary,
-        circuit_log,
-    );
+    let y_secondary = &y[dae.secondary_offset()..];
+    dae.secondary()
+        .update_modes(y_secondary, &ports, &mut ws.secondary);
+    dae.secondary()
+        .log_values(y_secondary, &ports, &mut ws.secondary, circuit_log);
     row.extend_from_slice(circuit_log);
 }
 

@@ -23,7 +23,7 @@ fn point(c: f64) -> pneumetro_vehicle::leak::LeakPoint {
 #[test]
 fn a_small_leak_is_compensated_and_a_large_one_puts_the_spring_on_its_bumpstop() {
     let small = point(5e-10);
-    let large = point(5e-8);
+    let large = point(1e-7);
     for p in [&small, &large] {
         println!(
             "C = {:e}: unloading {:.4}, regime {}, leak {:.3} g/s, bumpstop {:.0} N",
@@ -50,6 +50,57 @@ fn a_small_leak_is_compensated_and_a_large_one_puts_the_spring_on_its_bumpstop()
     ));
     assert!(large.bumpstop_force_n > 1e3);
     assert!(large.unloading > small.unloading);
+    // zone A: the crushed spring has engaged its levelling valve, which admits air but not
+    // more than the leak loses (the pressure is still settling after 30 s; the example's
+    // 150 s runs end with the two flows equal)
+    assert!(
+        small.levelling_flow_kg_per_s > 0.2 * small.leak_flow_kg_per_s
+            && small.levelling_flow_kg_per_s < 1.05 * small.leak_flow_kg_per_s,
+        "valve {} against leak {}",
+        small.levelling_flow_kg_per_s,
+        small.leak_flow_kg_per_s
+    );
+}
+
+#[test]
+fn an_8_mm_leak_opens_the_differential_valve_zone_d() {
+    // thesis §4.3.5, part D: "the pressure difference between the left and right bellows is
+    // greater than the engaging value of the differential valve. Consequently, the fluid goes
+    // from left to right and the front left cushion begins to deflate. The corresponding
+    // levelling valve compensates by injecting air." C = 1e-7 m³/(s·Pa) is the 8 mm orifice of
+    // Fig. 2.21, beyond the right end of Fig. 4.20's axis.
+    let p = point(1e-7);
+    let get = |l: &[pneumetro_vehicle::leak::NamedValue], n: &str| {
+        pneumetro_vehicle::leak::LeakPoint::get(l, n).unwrap()
+    };
+    let dp = get(&p.bellows_pressure_pa, "front_left") - get(&p.bellows_pressure_pa, "front_right");
+    println!(
+        "C = 1e-7: unloading {:.4}, left–right {:.3} bar, differential valve {:.3} g/s, regime {}",
+        p.unloading,
+        dp * 1e-5,
+        p.differential_flow_kg_per_s * 1e3,
+        p.regime.name()
+    );
+    assert_eq!(p.regime, LeakRegime::DifferentialValveOpen);
+    // the difference sits just above the 2.25 bar set point (Table 4.2), within the span of the
+    // valve's flow table (2.25–3 bar)
+    assert!(dp > 2.25e5 && dp < 3.0e5, "{dp}");
+    // air flows left → right and the left levelling valve admits (the left spring is crushed)
+    assert!(p.differential_flow_kg_per_s > 1e-3);
+    let left_supply = p
+        .run
+        .channel("levelling_valve_front_left.supply.mass_flow_kg_per_s")
+        .unwrap();
+    let last = p.run.samples.last().unwrap();
+    assert!(last[left_supply] > 1e-3, "{}", last[left_supply]);
+    // the leak takes what both the right levelling valve (fully open) and the differential
+    // valve bring: mass balance of the right side in the settled window, within 10 %
+    let inflow = p.levelling_flow_kg_per_s + p.differential_flow_kg_per_s;
+    assert!(
+        (inflow - p.leak_flow_kg_per_s).abs() < 0.1 * p.leak_flow_kg_per_s,
+        "in {inflow}, leak {}",
+        p.leak_flow_kg_per_s
+    );
 }
 
 #[test]
