@@ -287,6 +287,10 @@ fn point_metrics(p: &LeakPoint) -> Vec<(String, Value)> {
         ),
         ("bumpstop_force_n".into(), p.bumpstop_force_n.into()),
         ("oscillation_peak_to_peak".into(), p.oscillation.into()),
+        (
+            "oscillation_sustained".into(),
+            p.oscillation_sustained.into(),
+        ),
         ("drift".into(), p.drift.into()),
         ("roll_angle_rad".into(), p.roll_rad.into()),
         ("safety_valve_acts".into(), p.safety_valve_acts().into()),

@@ -3,6 +3,8 @@
 //! leak on the front-right bellows, with the regime of each point, zones A–D of Fig. 4.21) and
 //! the two other failure cases, with the real-time factor of each run.
 //!
+//! `~` after the peak to peak marks a sustained oscillation.
+//!
 //! `cargo run --release -p pneumetro-vehicle --example leak -- [VEHICLE.toml] [T_END_S] [C | valve_stuck_admission | deflated_bellows ...]`
 
 use pneumetro_vehicle::VehicleSpec;
@@ -53,13 +55,14 @@ fn main() {
         match run_leak(&spec, &sc) {
             Ok(p) => {
                 println!(
-                    "  {:22} {:11.3e}  {:6.2}  {:+.4}    {:+.4}  {:.4}  {:+.4}   {:10.1}   {:7.3}   {:9.4}   {:9.4}   {} {:24} {:.1}  (air balance {:.1e} kg)",
+                    "  {:22} {:11.3e}  {:6.2}  {:+.4}    {:+.4}  {:.4}{} {:+.4}   {:10.1}   {:7.3}   {:9.4}   {:9.4}   {} {:24} {:.1}  (air balance {:.1e} kg)",
                     p.failure.name(),
                     p.sonic_conductance,
                     p.equivalent_diameter_m * 1e3,
                     p.unloading,
                     p.unloading_max,
                     p.oscillation,
+                    if p.oscillation_sustained { '~' } else { ' ' },
                     p.drift,
                     p.bumpstop_force_n,
                     p.levelling_flow_kg_per_s * 1e3,

@@ -12,10 +12,13 @@
 //!   [`DIFFERENTIAL_FLOW_THRESHOLD_KG_PER_S`] — the left–right pressure difference has passed
 //!   its set point and air goes from the left to the leaking right side;
 //! - C, `on_bumpstop`: the leaking spring's bumpstop (emergency spring) carries more than
-//!   [`CONTACT_FORCE_N`] in every sample and the reported wheel load varies by less than
-//!   [`OSCILLATION_THRESHOLD`] of Q₀ peak to peak — resting on it, oscillations vanished;
-//! - B, `oscillating`: the load varies by [`OSCILLATION_THRESHOLD`] or more, or the bumpstop
-//!   is touched in some samples only — roll oscillations, intermittent bumpstop contact;
+//!   [`CONTACT_FORCE_N`] in every sample and the load is not oscillating (below) — resting on
+//!   it, oscillations vanished;
+//! - B, `oscillating`: a sustained oscillation — the reported wheel load, less its straight-line
+//!   trend over the window (the slow settling), varies by [`OSCILLATION_THRESHOLD`] of Q₀ or
+//!   more peak to peak, and by at least half as much in the second half of the window as in
+//!   the first (a decaying transient does not count) — or the bumpstop is touched in some
+//!   samples only: roll oscillations, intermittent bumpstop contact;
 //! - A, `valve_compensating`: none of these, a steady state in which the levelling valve
 //!   admits what the leak loses (its mean flow is reported with the leak flow).
 //!
@@ -220,8 +223,12 @@ pub struct LeakPoint {
     pub bumpstop_force_n: f64,
     /// Mean differential-valve flow magnitude of the failing bogie, kg/s.
     pub differential_flow_kg_per_s: f64,
-    /// Peak-to-peak of the reported wheel's load in the window, divided by Q₀.
+    /// Peak-to-peak of the reported wheel's load less its straight-line trend in the window,
+    /// divided by Q₀.
     pub oscillation: f64,
+    /// Whether that oscillation is sustained (the second half of the window oscillates by at
+    /// least half the first half's peak to peak).
+    pub oscillation_sustained: bool,
     /// Change of the reported wheel's load across the window, divided by Q₀ (how far from
     /// settled the run still is).
     pub drift: f64,
@@ -513,10 +520,6 @@ pub fn classify(
     };
     let q_mean = mean_of(q);
     let q_min = window.iter().map(|r| r[q]).fold(f64::INFINITY, f64::min);
-    let q_max = window
-        .iter()
-        .map(|r| r[q])
-        .fold(f64::NEG_INFINITY, f64::max);
     // bumpstop force: compressive contact force, of either sign convention
     let bump_abs: Vec<f64> = window.iter().map(|r| r[bump].abs()).collect();
     let bump_mean = bump_abs.iter().sum::<f64>() / n;
@@ -530,16 +533,25 @@ pub fn classify(
     .first()
     .map(|&c| mean_of(c))
     .unwrap_or(0.0);
-    let oscillation = (q_max - q_min) / q0;
+    let times: Vec<f64> = run
+        .times
+        .iter()
+        .copied()
+        .filter(|t| *t >= t0 - 1e-9)
+        .collect();
+    let loads: Vec<f64> = window.iter().map(|r| r[q]).collect();
+    let (oscillation, first, second) = detrended_peak_to_peak(&times, &loads);
+    let oscillation = oscillation / q0;
+    let sustained = oscillation >= OSCILLATION_THRESHOLD && second >= 0.5 * first;
     let drift = (window[window.len() - 1][q] - window[0][q]) / q0;
     let failing = sc.failure != Failure::Leak || sc.conductance_m3_per_s_pa > 0.0;
     let regime = if !failing {
         LeakRegime::NoLeak
     } else if diff_flow > DIFFERENTIAL_FLOW_THRESHOLD_KG_PER_S {
         LeakRegime::DifferentialValveOpen
-    } else if touching == window.len() && oscillation < OSCILLATION_THRESHOLD {
+    } else if touching == window.len() && !sustained {
         LeakRegime::OnBumpstop
-    } else if touching > 0 || oscillation >= OSCILLATION_THRESHOLD {
+    } else if touching > 0 || sustained {
         LeakRegime::Oscillating
     } else {
         LeakRegime::ValveCompensating
@@ -616,8 +628,64 @@ pub fn classify(
         bumpstop_force_n: bump_mean,
         differential_flow_kg_per_s: diff_flow,
         oscillation,
+        oscillation_sustained: sustained,
         drift,
         roll_rad: roll,
         run,
     })
+}
+
+/// Peak to peak of `y(t)` less its least-squares straight line, over the whole series and over
+/// its first and second halves (in the unit of `y`).
+fn detrended_peak_to_peak(t: &[f64], y: &[f64]) -> (f64, f64, f64) {
+    let n = t.len().min(y.len());
+    if n < 2 {
+        return (0.0, 0.0, 0.0);
+    }
+    let nf = n as f64;
+    let (tm, ym) = (
+        t[..n].iter().sum::<f64>() / nf,
+        y[..n].iter().sum::<f64>() / nf,
+    );
+    let (mut stt, mut sty) = (0.0, 0.0);
+    for k in 0..n {
+        stt += (t[k] - tm) * (t[k] - tm);
+        sty += (t[k] - tm) * (y[k] - ym);
+    }
+    let slope = if stt > 0.0 { sty / stt } else { 0.0 };
+    let r: Vec<f64> = (0..n).map(|k| y[k] - ym - slope * (t[k] - tm)).collect();
+    let p2p = |s: &[f64]| {
+        s.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            - s.iter().copied().fold(f64::INFINITY, f64::min)
+    };
+    (p2p(&r), p2p(&r[..n / 2]), p2p(&r[n / 2..]))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::detrended_peak_to_peak;
+
+    #[test]
+    fn the_trend_is_removed_and_a_decaying_oscillation_is_told_from_a_sustained_one() {
+        let t: Vec<f64> = (0..=400).map(|k| k as f64 * 0.05).collect();
+        // a ramp of 5 over the window with a cosine of amplitude 1 (period 4 s, even about the
+        // window's centre so that it does not bias the fitted line): 2 peak to peak
+        let y: Vec<f64> = t
+            .iter()
+            .map(|t| 0.25 * t + (std::f64::consts::PI * t / 2.0).cos())
+            .collect();
+        let (all, first, second) = detrended_peak_to_peak(&t, &y);
+        assert!((all - 2.0).abs() < 0.02, "{all}");
+        assert!((first - second).abs() < 0.02, "{first} {second}");
+        // a pure ramp does not oscillate
+        let ramp: Vec<f64> = t.iter().map(|t| 3.0 * t).collect();
+        assert!(detrended_peak_to_peak(&t, &ramp).0 < 1e-9);
+        // decaying by e^(−t/3): the second half oscillates far less than the first
+        let d: Vec<f64> = t
+            .iter()
+            .map(|t| (-t / 3.0).exp() * (std::f64::consts::PI * t / 2.0).sin())
+            .collect();
+        let (_, first, second) = detrended_peak_to_peak(&t, &d);
+        assert!(second < 0.5 * first, "{first} {second}");
+    }
 }
