@@ -34,6 +34,9 @@ fn main() {
         );
     }
     println!("held-out error ratio {:.4}", d.gain.heldout_error_ratio);
+    for st in &d.stage_times {
+        println!("stage {:<50} {:8.1} s", st.stage, st.wall_s);
+    }
     if let Some(out) = std::env::args().nth(2) {
         pneumetro_identify::report::write_report(
             std::path::Path::new(&out),

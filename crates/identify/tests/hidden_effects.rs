@@ -122,3 +122,52 @@ fn out_of_library_effect_is_unexplained() {
     );
     assert!(!d.remainder.is_empty());
 }
+
+/// The confusable pair: rubber friction at 0.16 of the generator's size (F_fmax ≈ 26 N) in
+/// the sine-band protocol (dwells 5.2–20 Hz, bellows alone and short line, deflate tests).
+/// With one amplitude (2.5 mm) friction and a viscoelastic loss fit equally well (their ΔBIC
+/// differ by less than the noise of the difference): `ambiguous`, naming both and the second
+/// amplitude as the separating test. With the 1 mm dwells added the friction's 1/X loss
+/// separates them: `explained` by `rubber_friction`, its true force inside the 95 % interval.
+#[test]
+fn confusable_pair_is_ambiguous_until_the_second_amplitude() {
+    use pneumetro_identify::synth::generate_dataset_sized;
+    let band = [5.23, 7.32, 10.2, 14.3, 20.0];
+    let identify_with = |amplitudes: &[f64]| {
+        let proto = Protocol::new(&ProtocolOptions::sine_band(amplitudes, &band));
+        let (ds, truth) =
+            generate_dataset_sized("rubber_friction", 8101, 0.16, &proto).expect("generate");
+        let (d, _, _) = identify(&ds, &IdentifyOptions::default()).expect("identify");
+        (d, truth)
+    };
+    let (one, _) = identify_with(&[0.0025]);
+    assert_eq!(
+        one.verdict, "ambiguous",
+        "decision path {:#?}",
+        one.decision_path
+    );
+    assert!(
+        one.ambiguous_between.iter().any(|m| m == "rubber_friction"),
+        "tied: {:?}",
+        one.ambiguous_between
+    );
+    let sep = one.separating_test.clone().unwrap_or_default();
+    assert!(sep.contains("second amplitude"), "separating test: {sep}");
+    let (two, truth) = identify_with(&[0.0025, 0.001]);
+    assert_eq!(
+        two.verdict, "explained",
+        "decision path {:#?}",
+        two.decision_path
+    );
+    let a = two
+        .accepted
+        .iter()
+        .find(|a| a.mechanism == "rubber_friction")
+        .expect("friction accepted");
+    let (name, value) = &truth.effect_parameters[0];
+    let ci = a.ci95[name];
+    assert!(
+        ci[0] <= *value && *value <= ci[1],
+        "true {name} = {value} outside {ci:?}"
+    );
+}

@@ -120,3 +120,68 @@ fn distributed_pipe_shows_the_second_resonance_of_a_long_pipe() {
         "lumped |K| = {kl:?}"
     );
 }
+
+/// The slow-test step of the fitted model (up to `dt_max_samples_s` = 20 ms, held below a
+/// fifth of the inverse line loss and oscillation rates) is as accurate as the 4 ms steps of
+/// the sine dwells: an 18 mm step in 0.25 s on the bench short line (1.35 m, 13.7 mm,
+/// ξ = 18) with the tank, sampled at 20 Hz and held 60 s, against 0.25 ms steps: the largest
+/// pressure deviation (at the ramp) no worse than 1.5× that of 4 ms steps (measured: 85 Pa
+/// against 64 Pa in the bellows, 32 against 24 Pa in the tank, where one 1 s window mean of
+/// the bench's step tests scatters by ≥ 45 Pa).
+#[test]
+fn slow_test_steps_match_fine_steps() {
+    use pneumetro_identify::model::predict::simulate_samples_gas;
+    let mut p = RigParameters::baseline(1);
+    p.v_b0_m3 = 0.015;
+    p.dvb_dz_m2 = 0.14;
+    p.h_bellows_w_per_k = 9.0;
+    p.h_tank_w_per_k = 5.0;
+    p.line_loss = vec![18.0];
+    let setup = RigSetup {
+        ambient_pa: 101_300.0,
+        ambient_k: 294.4,
+        tank: Some((
+            0.024,
+            LineGeometry {
+                length_m: 1.35,
+                diameter_m: 0.0137,
+                index: 0,
+            },
+        )),
+        p0_gauge_pa: 3.0e5,
+        vent: None,
+    };
+    let t: Vec<f64> = (0..1300).map(|k| k as f64 * 0.05).collect();
+    let z: Vec<f64> = t
+        .iter()
+        .map(|&t| -0.018 * ((t - 2.0) / 0.25).clamp(0.0, 1.0))
+        .collect();
+    let with_dt = |dt: f64| Numerics {
+        dt_max_samples_s: dt,
+        ..Numerics::model()
+    };
+    let a = simulate_samples_gas(&setup, &p, Numerics::model(), &t, &z).unwrap();
+    let b = simulate_samples_gas(&setup, &p, with_dt(2.5e-4), &t, &z).unwrap();
+    let c = simulate_samples_gas(&setup, &p, with_dt(4e-3), &t, &z).unwrap();
+    let dev = |u: &[f64], v: &[f64]| {
+        u.iter()
+            .zip(v)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f64::max)
+    };
+    let (db, dt) = (
+        dev(&a.p_bellows_pa, &b.p_bellows_pa),
+        dev(&a.p_tank_pa, &b.p_tank_pa),
+    );
+    let (cb, ct) = (
+        dev(&c.p_bellows_pa, &b.p_bellows_pa),
+        dev(&c.p_tank_pa, &b.p_tank_pa),
+    );
+    eprintln!(
+        "largest deviation: bellows {db:.3} Pa, tank {dt:.3} Pa (4 ms steps: {cb:.3}, {ct:.3} Pa)"
+    );
+    assert!(
+        db <= 1.5 * cb.max(1.0) && dt <= 1.5 * ct.max(1.0),
+        "bellows {db} Pa, tank {dt} Pa (4 ms steps: {cb}, {ct} Pa)"
+    );
+}

@@ -58,6 +58,10 @@ pub struct Numerics {
     pub courant: f64,
     /// Maxwell branches approximating the viscoelastic relaxation spectrum.
     pub ve_branches: usize,
+    /// Largest step of a test driven by measured samples (slow tests), s; the step is also
+    /// kept below a fraction of the inverse rate of the line's flow equation and of its lumped oscillation
+    /// at the current state (see [`RigOde::stable_dt`]).
+    pub dt_max_samples_s: f64,
 }
 
 impl Numerics {
@@ -68,8 +72,11 @@ impl Numerics {
             dt_max_s: 4e-3,
             steps_per_period: 64,
             cells_per_m: 2.0,
-            courant: 0.9,
+            // The staggered grid's fastest mode is ω ≈ 2c/Δx and RK4 is stable on the
+            // imaginary axis up to |ω h| = 2√2, i.e. Courant ≤ √2; 1.3 keeps an 8 % margin.
+            courant: 1.3,
             ve_branches: 10,
+            dt_max_samples_s: 0.02,
         }
     }
     /// Settings of the data generator: another tableau, smaller steps, 4× the pipe cells,
@@ -82,9 +89,14 @@ impl Numerics {
             cells_per_m: 10.0,
             courant: 0.6,
             ve_branches: 40,
+            dt_max_samples_s: 1e-3,
         }
     }
 }
+
+/// Fraction of the inverse line rates below which a slow-test step is kept (RK4 phase and
+/// amplitude errors of the lumped line's ringing after a fast step stay below 1e-4 per step).
+const STABLE_DT_FRACTION: f64 = 0.2;
 
 /// The imposed displacement.
 #[derive(Clone, Copy, Debug)]
@@ -190,6 +202,44 @@ enum PipeLayout {
     },
 }
 
+/// Per-face constants of the distributed pipe (interior faces one cell long, the two end
+/// faces half a cell): A/len, ½ξ·len/L, 32 μ len/d², and 1/A.
+#[derive(Clone, Copy, Default)]
+struct FaceCoefficients {
+    coef_mid: f64,
+    coef_end: f64,
+    quad_mid: f64,
+    quad_end: f64,
+    lam_mid: f64,
+    lam_end: f64,
+    inv_area: f64,
+}
+
+impl FaceCoefficients {
+    fn new(line: &LineGeometry, loss: f64, dx: f64) -> Self {
+        let a = line.area_m2();
+        let d2 = line.diameter_m * line.diameter_m;
+        let of = |len: f64| {
+            (
+                a / len,
+                0.5 * loss * len / line.length_m,
+                32.0 * MU_AIR * len / d2,
+            )
+        };
+        let (coef_mid, quad_mid, lam_mid) = of(dx);
+        let (coef_end, quad_end, lam_end) = of(0.5 * dx);
+        Self {
+            coef_mid,
+            coef_end,
+            quad_mid,
+            quad_end,
+            lam_mid,
+            lam_end,
+            inv_area: 1.0 / a,
+        }
+    }
+}
+
 /// One rig model evaluation: fixed setup, parameters and numerics.
 pub struct RigOde<'a> {
     pub setup: &'a RigSetup,
@@ -201,6 +251,7 @@ pub struct RigOde<'a> {
     tank_volume_m3: f64,
     cell_volume_m3: f64,
     dx_m: f64,
+    faces: FaceCoefficients,
     p_ref: f64,
     rho_ref: f64,
 }
@@ -214,6 +265,7 @@ impl<'a> RigOde<'a> {
         let mut tank_volume = 0.0;
         let mut cell_volume = 0.0;
         let mut dx = 0.0;
+        let mut faces = FaceCoefficients::default();
         let tank = setup.tank.as_ref().map(|(vt, line)| {
             tank_volume = *vt;
             let wall_t = params.wall_tank.capacity_j_per_k > 0.0;
@@ -223,6 +275,7 @@ impl<'a> RigOde<'a> {
             let pipe = if phi > 1e-6 {
                 let cells = ((line.length_m * numerics.cells_per_m).ceil() as usize).max(3);
                 dx = line.length_m / cells as f64;
+                faces = FaceCoefficients::new(line, params.line_loss[line.index], dx);
                 cell_volume = phi * line.area_m2() * dx;
                 end_volume = (1.0 - phi).max(0.0) * 0.5 * line.volume_m3();
                 let first_mass = n;
@@ -252,6 +305,7 @@ impl<'a> RigOde<'a> {
             tank_volume_m3: tank_volume,
             cell_volume_m3: cell_volume,
             dx_m: dx,
+            faces,
             p_ref,
             rho_ref: p_ref / (R_AIR * setup.ambient_k),
         }
@@ -269,6 +323,29 @@ impl<'a> RigOde<'a> {
             let phi = self.params.pipe_distributed_fraction;
             let c = sound_speed(self.setup.ambient_k) / phi.sqrt();
             dt = dt.min(self.numerics.courant * self.dx_m / c);
+        }
+        dt
+    }
+
+    /// Step bound of the slow tests at state `y`: below `STABLE_DT_FRACTION`/λ for the line's flow equation
+    /// (λ = ξ|w|/L + 32μ/(ρd²), the linearised loss rate) and for the lumped line's
+    /// oscillation (ω² = A/L·(1/C_b + 1/C_t), C = V/(γRT) in mass per pressure), and below
+    /// `dt_max_samples_s`.
+    pub fn stable_dt(&self, y: &[f64], z: f64) -> f64 {
+        let mut dt = self.numerics.dt_max_samples_s;
+        if let (Some(tl), Some((vt, line))) = (&self.layout.tank, &self.setup.tank)
+            && let PipeLayout::Lumped { q } = tl.pipe
+        {
+            let vb = self.params.bellows_volume(z) + self.end_volume_m3;
+            let vtt = vt + self.end_volume_m3;
+            let rho = 0.5 * (y[0] / vb + y[tl.mt] / vtt);
+            let a = line.area_m2();
+            let w = (y[q] / (rho * a)).abs();
+            let rate = self.params.line_loss[line.index] * w / line.length_m
+                + 32.0 * MU_AIR / (rho * line.diameter_m * line.diameter_m);
+            let inv_c = GAMMA * R_AIR * (y[1] / vb + y[tl.mt + 1] / vtt);
+            let omega = (a / line.length_m * inv_c).sqrt();
+            dt = dt.min(STABLE_DT_FRACTION / rate.max(omega).max(1e-9));
         }
         dt
     }
@@ -374,44 +451,42 @@ impl<'a> RigOde<'a> {
                     first_mass,
                     first_face,
                 } => {
-                    let vc = self.cell_volume_m3;
+                    let inv_vc = 1.0 / self.cell_volume_m3;
                     // Isentropic cells linearised about the initial state (acoustic: the
                     // dynamic tests move the density by well under 1 %, so the neglected
                     // term (γ−1)/2·(δρ/ρ)² is below 1e-4 of p).
                     let c2 = GAMMA * self.p_ref / self.rho_ref;
-                    let cell_p =
-                        |i: usize| self.p_ref + c2 * (y[first_mass + i] / vc - self.rho_ref);
-                    let cell_rho = |i: usize| y[first_mass + i] / vc;
+                    let cell = |i: usize| {
+                        let rho = y[first_mass + i] * inv_vc;
+                        (self.p_ref + c2 * (rho - self.rho_ref), rho)
+                    };
                     let cell_t =
                         |pc: f64| ta * (1.0 + (GAMMA - 1.0) / GAMMA * (pc / self.p_ref - 1.0));
-                    let a = line.area_m2();
+                    let f = &self.faces;
+                    // faces 0 and `cells` are half cells long (they end at the chambers)
+                    let (mut pl, mut rl) = (pb, rho_b);
                     for j in 0..=cells {
-                        let (pl, rl) = if j == 0 {
-                            (pb, rho_b)
+                        let (pr, rr) = if j == cells { (pt, rho_t) } else { cell(j) };
+                        let (coef, quad, lam) = if j == 0 || j == cells {
+                            (f.coef_end, f.quad_end, f.lam_end)
                         } else {
-                            (cell_p(j - 1), cell_rho(j - 1))
-                        };
-                        let (pr, rr) = if j == cells {
-                            (pt, rho_t)
-                        } else {
-                            (cell_p(j), cell_rho(j))
-                        };
-                        let len = if j == 0 || j == cells {
-                            0.5 * self.dx_m
-                        } else {
-                            self.dx_m
+                            (f.coef_mid, f.quad_mid, f.lam_mid)
                         };
                         let flow = y[first_face + j];
-                        let loss = self.pipe_loss_pa(line, len, 0.5 * (rl + rr), flow);
-                        dy[first_face + j] = a / len * (pl - pr - loss);
+                        // Eq. 2.16 per face: ξ·len/L·½ρw|w| + 32 μ len w/d², w = q/(ρA)
+                        let rho = 0.5 * (rl + rr);
+                        let w = flow * f.inv_area / rho;
+                        let loss = quad * rho * w * w.abs() + lam * w;
+                        dy[first_face + j] = coef * (pl - pr - loss);
+                        (pl, rl) = (pr, rr);
                     }
                     for i in 0..cells {
                         dy[first_mass + i] = y[first_face + i] - y[first_face + i + 1];
                     }
                     let q0 = y[first_face];
                     let qn = y[first_face + cells];
-                    add_b(-q0, cell_t(cell_p(0)));
-                    add_t(qn, cell_t(cell_p(cells - 1)));
+                    add_b(-q0, cell_t(cell(0).0));
+                    add_t(qn, cell_t(cell(cells - 1).0));
                 }
             }
             // tank energy (rigid: no p dV work)
@@ -482,10 +557,23 @@ pub fn simulate_gas(
     exc: &Excitation<'_>,
     out_times: &[f64],
 ) -> Result<GasTrajectory, SimError> {
+    let t_start = out_times.first().copied().unwrap_or(0.0).min(0.0);
     let ode = RigOde::new(setup, params, numerics);
+    let mut y = ode.initial_state(exc.eval(0.0).0);
+    integrate_into(&ode, exc, &mut y, t_start, out_times)
+}
+
+/// Integrates `y` from `t_start` through the output times (increasing, ≥ t_start).
+fn integrate_into(
+    ode: &RigOde<'_>,
+    exc: &Excitation<'_>,
+    y: &mut [f64],
+    t_start: f64,
+    out_times: &[f64],
+) -> Result<GasTrajectory, SimError> {
+    let numerics = ode.numerics;
     let dt_lim = ode.dt_limit();
-    let z0 = exc.eval(0.0).0;
-    let mut y = ode.initial_state(z0);
+    let samples = matches!(exc, Excitation::Samples { .. });
     let mut stepper = RkStepper::new(numerics.method, ode.dim());
     let mut out = GasTrajectory {
         time_s: Vec::with_capacity(out_times.len()),
@@ -496,21 +584,26 @@ pub fn simulate_gas(
         t_bellows_k: Vec::with_capacity(out_times.len()),
         t_tank_k: Vec::with_capacity(out_times.len()),
     };
-    let mut t = out_times.first().copied().unwrap_or(0.0).min(0.0);
+    let mut t = t_start;
     let mut f = |tt: f64, yy: &[f64], dd: &mut [f64]| ode.rhs(tt, yy, dd, exc);
     for &to in out_times {
         if to > t {
-            let nsub = ((to - t) / dt_lim).ceil().max(1.0) as usize;
+            let lim = if samples {
+                ode.stable_dt(y, exc.eval(t).0)
+            } else {
+                dt_lim
+            };
+            let nsub = ((to - t) / lim).ceil().max(1.0) as usize;
             let h = (to - t) / nsub as f64;
             for i in 0..nsub {
-                if !stepper.step(&mut f, t + i as f64 * h, &mut y, h) {
+                if !stepper.step(&mut f, t + i as f64 * h, y, h) {
                     return Err(SimError::NonFinite(t + i as f64 * h));
                 }
             }
             t = to;
         }
         let (z, _, zdd) = exc.eval(t);
-        let (pb, pt, tb, tt) = ode.observe(&y, z);
+        let (pb, pt, tb, tt) = ode.observe(y, z);
         if !(pb.is_finite() && tb > 0.0 && y[0] > 0.0) {
             return Err(SimError::NonPhysical(t));
         }

@@ -367,8 +367,13 @@ pub fn write_report(
     }
     let _ = writeln!(
         s,
-        "Wall time of the identification: {:.1} s.",
-        d.wall_time_s
+        "Wall time of the identification: {:.1} s ({} threads).\n",
+        d.wall_time_s,
+        rayon::current_num_threads()
     );
+    let _ = writeln!(s, "| stage | wall time, s |\n|---|---|");
+    for st in &d.stage_times {
+        let _ = writeln!(s, "| {} | {:.1} |", st.stage, st.wall_s);
+    }
     write(out, "report.md", &s)
 }

@@ -40,6 +40,9 @@ pub const EFFECTS: [&str; 10] = [
 #[derive(Clone, Debug, Serialize)]
 pub struct Truth {
     pub effect: String,
+    /// Factor applied to the hidden effect's magnitude parameters (1: the clear size of the
+    /// hidden-effect tests).
+    pub effect_size: f64,
     pub seed: u64,
     pub protocol: String,
     pub parameters: RigParameters,
@@ -64,6 +67,8 @@ pub struct Truth {
 pub enum SynthError {
     #[error("unknown effect \"{0}\"; allowed: {list}", list = EFFECTS.join(", "))]
     UnknownEffect(String),
+    #[error("effect size {0}: must be a finite number > 0")]
+    EffectSize(f64),
     #[error("simulation of test \"{0}\" failed: {1}")]
     Simulation(String, String),
     #[error("{path}: cannot write: {source}")]
@@ -146,10 +151,22 @@ fn fixture_filter(t: &[f64], f: &[f64], fn_hz: f64, zeta: f64) -> Vec<f64> {
     out
 }
 
-/// Draws the nuisance parameters and the hidden effect of a seed.
-fn draw_truth(effect: &str, seed: u64, protocol: &Protocol) -> Result<Truth, SynthError> {
+/// Draws the nuisance parameters and the hidden effect of a seed; the effect's magnitude
+/// parameters (those whose null is 0: wall capacities, pipe fraction, leak conductance,
+/// friction force, loss stiffness, delay, d²A_e/dz², contact stiffness) are multiplied by
+/// `size` after the draw, so the same seed at another size differs only in the effect's
+/// magnitude (the fixture resonance has no magnitude and ignores `size`).
+fn draw_truth(
+    effect: &str,
+    seed: u64,
+    size: f64,
+    protocol: &Protocol,
+) -> Result<Truth, SynthError> {
     if !EFFECTS.contains(&effect) {
         return Err(SynthError::UnknownEffect(effect.into()));
+    }
+    if !(size.is_finite() && size > 0.0) {
+        return Err(SynthError::EffectSize(size));
     }
     let mut rng = Rng::stream(seed, 1);
     let mut p = RigParameters::baseline(protocol.lines.len());
@@ -163,7 +180,7 @@ fn draw_truth(effect: &str, seed: u64, protocol: &Protocol) -> Result<Truth, Syn
         p.line_loss[k] = rng.range(0.8, 1.2) * l.nominal_loss;
     }
     p.moving_mass_kg = protocol.base_mass_kg;
-    let mut ep = Vec::new();
+    let mut ep: Vec<(String, f64)> = Vec::new();
     let mut fixture = None;
     match effect {
         "wall_thermal_inertia" => {
@@ -229,8 +246,36 @@ fn draw_truth(effect: &str, seed: u64, protocol: &Protocol) -> Result<Truth, Syn
         "fixture_resonance" => fixture = Some((rng.range(12.0, 14.0), rng.range(0.05, 0.1))),
         _ => {}
     }
+    if size != 1.0 {
+        p.wall_bellows.capacity_j_per_k *= size;
+        p.wall_tank.capacity_j_per_k *= size;
+        p.pipe_distributed_fraction *= size;
+        p.leak_conductance *= size;
+        p.friction_force_n *= size;
+        p.ve_stiffness_n_per_m *= size;
+        p.force_delay_s *= size;
+        p.d2ae_dz2 *= size;
+        p.contact_stiffness_n_per_m *= size;
+        for (name, v) in ep.iter_mut() {
+            let magnitude = [
+                "wall_capacity_bellows_j_per_k",
+                "wall_capacity_tank_j_per_k",
+                "distributed_compliance_fraction",
+                "leak_conductance_1e_12_kg_per_s_pa",
+                "friction_force_n",
+                "loss_stiffness_n_per_m",
+                "force_delay_s",
+                "d2ae_dz2",
+                "contact_stiffness_n_per_m",
+            ];
+            if magnitude.contains(&name.as_str()) {
+                *v *= size;
+            }
+        }
+    }
     Ok(Truth {
         effect: effect.into(),
+        effect_size: size,
         seed,
         protocol: protocol.name.clone(),
         parameters: p,
@@ -257,8 +302,18 @@ pub fn generate(
     seed: u64,
     protocol: &Protocol,
 ) -> Result<(String, Manifest, Vec<Record>, Truth), SynthError> {
+    generate_sized(effect, seed, 1.0, protocol)
+}
+
+/// [`generate`] with the hidden effect's magnitude multiplied by `size` (> 0).
+pub fn generate_sized(
+    effect: &str,
+    seed: u64,
+    size: f64,
+    protocol: &Protocol,
+) -> Result<(String, Manifest, Vec<Record>, Truth), SynthError> {
     use rayon::prelude::*;
-    let truth = draw_truth(effect, seed, protocol)?;
+    let truth = draw_truth(effect, seed, size, protocol)?;
     let manifest_text = protocol.manifest_toml(seed, &truth);
     let manifest = Manifest::parse(&manifest_text, Path::new("dataset.toml"))?;
     let numerics = Numerics::generator();
@@ -420,7 +475,18 @@ pub fn write_dataset(
     protocol: &Protocol,
     dir: &Path,
 ) -> Result<Truth, SynthError> {
-    let (text, manifest, records, truth) = generate(effect, seed, protocol)?;
+    write_dataset_sized(effect, seed, 1.0, protocol, dir)
+}
+
+/// [`write_dataset`] with the hidden effect's magnitude multiplied by `size` (> 0).
+pub fn write_dataset_sized(
+    effect: &str,
+    seed: u64,
+    size: f64,
+    protocol: &Protocol,
+    dir: &Path,
+) -> Result<Truth, SynthError> {
+    let (text, manifest, records, truth) = generate_sized(effect, seed, size, protocol)?;
     fn io(path: &Path) -> impl FnOnce(std::io::Error) -> SynthError + '_ {
         move |source| SynthError::Io {
             path: path.display().to_string(),
@@ -449,7 +515,17 @@ pub fn generate_dataset(
     seed: u64,
     protocol: &Protocol,
 ) -> Result<(Dataset, Truth), SynthError> {
-    let (_, manifest, records, truth) = generate(effect, seed, protocol)?;
+    generate_dataset_sized(effect, seed, 1.0, protocol)
+}
+
+/// [`generate_dataset`] with the hidden effect's magnitude multiplied by `size` (> 0).
+pub fn generate_dataset_sized(
+    effect: &str,
+    seed: u64,
+    size: f64,
+    protocol: &Protocol,
+) -> Result<(Dataset, Truth), SynthError> {
+    let (_, manifest, records, truth) = generate_sized(effect, seed, size, protocol)?;
     let ds = Dataset::from_parts(Path::new("synthetic"), manifest, records)?;
     Ok((ds, truth))
 }

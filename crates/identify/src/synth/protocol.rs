@@ -158,6 +158,32 @@ impl ProtocolOptions {
     }
 }
 
+impl ProtocolOptions {
+    /// A sine-only protocol for the confusable-pair check: dwells at the given frequencies
+    /// with the bellows alone and on the short line at the given amplitudes, plus the deflate tests
+    /// (effective area), without the quasi-static loops and steps that show friction
+    /// directly. With one amplitude a force-channel delay and rubber friction both add a
+    /// loss stiffness there; a second amplitude separates them (friction loss ∝ 1/X).
+    pub fn sine_band(amplitudes_m: &[f64], frequencies_hz: &[f64]) -> Self {
+        let mut sine_series = Vec::new();
+        for &a in amplitudes_m {
+            sine_series.push((None, a));
+            sine_series.push((Some(2), a));
+        }
+        Self {
+            name: "sine_band".into(),
+            frequencies_hz: frequencies_hz.to_vec(),
+            sine_series,
+            quasi_static: false,
+            steps: false,
+            deflate: true,
+            slow_scale: 0.35,
+            skip: (8.0, 2.0),
+            keep: (6.0, 1.0),
+        }
+    }
+}
+
 impl Protocol {
     /// Builds a protocol.
     pub fn new(o: &ProtocolOptions) -> Self {

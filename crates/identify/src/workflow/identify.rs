@@ -180,8 +180,41 @@ pub struct Diagnosis {
     pub remainder: Vec<GroupMisfit>,
     pub signature: Vec<Feature>,
     pub decision_path: Vec<String>,
+    /// Wall time of each stage (reduction, fits, bootstrap nulls, held-out checks), s.
+    pub stage_times: Vec<StageTime>,
     pub wall_time_s: f64,
     pub dataset: String,
+}
+
+/// Wall time of one stage of a run.
+#[derive(Clone, Debug, Serialize)]
+pub struct StageTime {
+    pub stage: String,
+    pub wall_s: f64,
+}
+
+/// Records stage wall times as a run proceeds.
+struct StageClock {
+    last: std::time::Instant,
+    stages: Vec<StageTime>,
+}
+
+impl StageClock {
+    fn new() -> Self {
+        Self {
+            last: std::time::Instant::now(),
+            stages: Vec::new(),
+        }
+    }
+    /// Closes the stage that started at the previous call.
+    fn lap(&mut self, stage: impl Into<String>) {
+        let now = std::time::Instant::now();
+        self.stages.push(StageTime {
+            stage: stage.into(),
+            wall_s: (now - self.last).as_secs_f64(),
+        });
+        self.last = now;
+    }
 }
 
 /// A refitted candidate of a round: its report, its fit and its held-out objectives.
@@ -499,20 +532,47 @@ fn summary(obj: &Objective<'_>, f: &ModelFit, gof: Gof) -> FitSummary {
     }
 }
 
+/// The test that would separate two tied mechanisms: the amplitude series when exactly one
+/// of them depends on the amplitude (friction: loss ∝ 1/X), else both discriminating tests.
+fn separating_test(lib: &[crate::mechanism::Mechanism], a: &str, b: &str) -> String {
+    let amplitude_dependent = |n: &str| n == "rubber_friction" || n == "emergency_spring_contact";
+    if amplitude_dependent(a) != amplitude_dependent(b) {
+        let (dep, indep) = if amplitude_dependent(a) {
+            (a, b)
+        } else {
+            (b, a)
+        };
+        return format!(
+            "sine dwells at a second amplitude: {dep} changes the loss stiffness with the amplitude, {indep} does not"
+        );
+    }
+    let test = |n: &str| {
+        lib.iter()
+            .find(|m| m.name == n)
+            .map(|m| m.discriminating_test)
+            .unwrap_or("")
+    };
+    format!("{a}: {}; {b}: {}", test(a), test(b))
+}
+
 /// Runs the whole workflow on a dataset.
 pub fn identify(
     ds: &Dataset,
     opts: &IdentifyOptions,
 ) -> Result<(Diagnosis, Vec<TestReduction>, Vec<ModelFit>), IdentifyError> {
     let t0 = std::time::Instant::now();
+    let mut clock = StageClock::new();
     let red = reduce_dataset(ds)?;
+    clock.lap("reduction");
     let mut path = Vec::new();
     // Step 2: baseline.
     let base_obj = make_objective(ds, &red, opts, &[]);
     let start: Vec<f64> = base_obj.defs.iter().map(|d| d.start).collect();
     let base_fit = fit(&base_obj, &start, opts.baseline_iterations, &[])
         .ok_or_else(|| IdentifyError::Evaluation("baseline".into()))?;
+    clock.lap("baseline fit");
     let base_gof = goodness(&base_obj, &base_fit, opts, 0);
+    clock.lap("baseline goodness-of-fit null");
     note(
         &mut path,
         opts,
@@ -529,6 +589,7 @@ pub fn identify(
     let (signature, base_groups) = features(&base_obj, &base_fit.residuals);
     let fold_list = folds(&base_obj);
     let base_heldout = heldout(&base_obj, &base_fit, &fold_list);
+    clock.lap("baseline signature and held-out folds");
     let mut current = base_fit.clone();
     let mut current_gof = base_gof.clone();
     let mut current_heldout = base_heldout.clone();
@@ -555,6 +616,7 @@ pub fn identify(
                 })
                 .collect();
             scored.sort_by(|a, b| b.1.partial_cmp(&a.1).unwrap());
+            clock.lap(format!("round {round}: signature scores"));
             note(
                 &mut path,
                 opts,
@@ -617,7 +679,9 @@ pub fn identify(
                         ps.upper - 1e-3 * (ps.upper - ps.lower),
                     ));
                 }
-                let Some(ef) = fit(&ext_obj, &th, opts.candidate_iterations, &active) else {
+                let refit = fit(&ext_obj, &th, opts.candidate_iterations, &active);
+                clock.lap(format!("round {round}: {} refit", m.name));
+                let Some(ef) = refit else {
                     note(
                         &mut path,
                         opts,
@@ -648,7 +712,9 @@ pub fn identify(
                     opts.seed.wrapping_add(*mi as u64 * 104729 + round as u64),
                 );
                 let p = p_value(dj, &lr);
+                clock.lap(format!("round {round}: {} LR null", m.name));
                 let ho = heldout(&ext_obj, &ef, &fold_list);
+                clock.lap(format!("round {round}: {} held-out folds", m.name));
                 let ratio = heldout_ratio(&ho, &current_heldout);
                 let tr = transforms(&ext_obj);
                 let mut params = BTreeMap::new();
@@ -782,20 +848,29 @@ pub fn identify(
             let best = passing[0];
             if passing.len() >= 2 {
                 let second = passing[1];
-                if round_reports[best].0.delta_bic - round_reports[second].0.delta_bic
-                    < TIE_DELTA_BIC
-                {
+                // Non-nested comparison (Vuong 1989): J_a − J_b has a noise standard deviation
+                // of about 2·|r_a − r_b| (the weighted residuals' difference), so a gap below
+                // z times that is not evidence for either; below TIE_DELTA_BIC neither.
+                let d: f64 = round_reports[best]
+                    .1
+                    .residuals
+                    .iter()
+                    .zip(&round_reports[second].1.residuals)
+                    .map(|(x, y)| (x - y) * (x - y))
+                    .sum::<f64>()
+                    .sqrt();
+                let gap = round_reports[best].0.delta_bic - round_reports[second].0.delta_bic;
+                let tie_limit = TIE_DELTA_BIC.max(TIE_Z * 2.0 * d);
+                if gap < tie_limit {
                     let a = round_reports[best].0.mechanism.clone();
                     let b = round_reports[second].0.mechanism.clone();
-                    let lib = &cur_obj.mechanisms;
-                    let ma = lib.iter().find(|m| m.name == a).expect("library");
-                    separating = Some(ma.discriminating_test.to_string());
+                    separating = Some(separating_test(&cur_obj.mechanisms, &a, &b));
                     note(
                         &mut path,
                         opts,
                         &t0,
                         format!(
-                            "round {round}: {a} and {b} tie (ΔBIC differ by less than {TIE_DELTA_BIC}): ambiguous"
+                            "round {round}: {a} and {b} tie (ΔBIC differ by {gap:.1} < {tie_limit:.1} = max({TIE_DELTA_BIC}, {TIE_Z}·2·|r_a − r_b|)): ambiguous"
                         ),
                     );
                     ambiguous = vec![a, b];
@@ -821,6 +896,7 @@ pub fn identify(
             }
             let ext_obj = make_objective(ds, &red, opts, &ef.active);
             current_gof = goodness(&ext_obj, &ef, opts, round);
+            clock.lap(format!("round {round}: goodness-of-fit null"));
             note(
                 &mut path,
                 opts,
@@ -881,6 +957,7 @@ pub fn identify(
         })
         .collect();
     let final_ratio = heldout_ratio(&current_heldout, &base_heldout);
+    clock.lap("final summary");
     let diag = Diagnosis {
         verdict,
         accepted,
@@ -897,6 +974,7 @@ pub fn identify(
         remainder,
         signature,
         decision_path: path,
+        stage_times: clock.stages,
         wall_time_s: t0.elapsed().as_secs_f64(),
         dataset: ds.manifest.name.clone(),
     };

@@ -17,6 +17,9 @@ pub const DELTA_BIC_MIN: f64 = 10.0;
 pub const HELDOUT_RATIO_MAX: f64 = 0.8;
 /// Two accepted candidates whose BIC differ by less than this are tied (→ `ambiguous`).
 pub const TIE_DELTA_BIC: f64 = 10.0;
+/// Two accepted candidates also tie when their BIC gap is below this many noise standard
+/// deviations of the objective difference, 2·|r_a − r_b| (Vuong's non-nested test, 95 %).
+pub const TIE_Z: f64 = 1.96;
 /// Relative Levenberg damping of the held-out refit step.
 pub const HELDOUT_DAMPING: f64 = 0.01;
 /// Forward-selection rounds.
