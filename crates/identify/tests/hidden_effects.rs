@@ -8,7 +8,8 @@
 //! 90-minute budget on 2 cores): a null dataset, the mechanisms whose datasets identify
 //! quickly (all but `pipe_wave` and `rubber_viscoelastic`, whose refits simulate the
 //! discretised pipe or many relaxation branches) — each must be named and accepted, its true magnitude parameter inside the
-//! reported 95 % interval, with a held-out gain — and an out-of-library effect. The
+//! reported 95 % interval, with a held-out gain — an out-of-library effect, and the
+//! confusable pair (friction against a viscoelastic loss at one amplitude, then two). The
 //! evaluation-sized sample (20 null seeds, 5 seeds of every library mechanism, with the
 //! required rates ≥ 19/20 null, ≥ 4/5 named and ≥ 3/5 inside the interval, fixed before
 //! those seeds were run) is the example `hidden_effects_eval`, which prints the rates.

@@ -96,6 +96,10 @@ pub fn write_report(
         ] {
             let mut f = Vec::new();
             let (mut mag, mut ph) = (Vec::new(), Vec::new());
+            // ±2σ of the measured mean (σ per component, circular): |K|·(1 ± 2σ/|K|) and the
+            // phase ± 2σ/|K| rad
+            let (mut mag_lo, mut mag_hi, mut ph_lo, mut ph_hi) =
+                (Vec::new(), Vec::new(), Vec::new(), Vec::new());
             let (mut bm, mut bp, mut fm, mut fp) = (Vec::new(), Vec::new(), Vec::new(), Vec::new());
             for b in &sel {
                 if let BlockData::Sine {
@@ -114,6 +118,12 @@ pub fn write_report(
                     f.push(*frequency_hz);
                     mag.push(v.norm());
                     ph.push(v.arg().to_degrees());
+                    let two_sigma = 2.0 * channels[c].sigma;
+                    mag_lo.push(v.norm() - two_sigma);
+                    mag_hi.push(v.norm() + two_sigma);
+                    let dph = (two_sigma / v.norm().max(1e-300)).min(std::f64::consts::PI);
+                    ph_lo.push((v.arg() - dph).to_degrees());
+                    ph_hi.push((v.arg() + dph).to_degrees());
                     let bv = sine_model(b, baseline, c).unwrap_or_default();
                     let fv = sine_model(b, final_fit, c).unwrap_or_default();
                     bm.push(bv.norm());
@@ -125,9 +135,25 @@ pub fn write_report(
             if f.is_empty() {
                 continue;
             }
-            for (what, y, yb, yf, yl) in [
-                ("magnitude", &mag, &bm, &fm, unit.to_string()),
-                ("phase", &ph, &bp, &fp, "degrees".to_string()),
+            for (what, y, lo, hi, yb, yf, yl) in [
+                (
+                    "magnitude",
+                    &mag,
+                    &mag_lo,
+                    &mag_hi,
+                    &bm,
+                    &fm,
+                    unit.to_string(),
+                ),
+                (
+                    "phase",
+                    &ph,
+                    &ph_lo,
+                    &ph_hi,
+                    &bp,
+                    &fp,
+                    "degrees".to_string(),
+                ),
             ] {
                 let mut series = vec![
                     Series {
@@ -135,6 +161,18 @@ pub fn write_report(
                         x: f.clone(),
                         y: y.clone(),
                         style: Style::Markers,
+                    },
+                    Series {
+                        name: "measured − 2σ".into(),
+                        x: f.clone(),
+                        y: lo.clone(),
+                        style: Style::Line,
+                    },
+                    Series {
+                        name: "measured + 2σ".into(),
+                        x: f.clone(),
+                        y: hi.clone(),
+                        style: Style::Line,
                     },
                     Series {
                         name: "baseline".into(),
