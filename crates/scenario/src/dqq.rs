@@ -193,7 +193,7 @@ impl ScenarioRunner for Dqq {
             known::HEAT_TRANSFER_W_PER_K.with_default(ParamDefault::Number(0.0)),
             known::T_END_S.with_default(ParamDefault::Number(60.0)),
             known::LOG_INTERVAL_S.with_default(ParamDefault::Number(0.05)),
-            known::RTOL.with_default(ParamDefault::Number(1e-4)),
+            known::RTOL.with_default(ParamDefault::Number(1e-5)),
             VALVES,
             RIG_HEIGHT,
             RIG_START,

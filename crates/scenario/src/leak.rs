@@ -37,7 +37,7 @@ const WINDOW: ParameterSpec = ParameterSpec::positive(
     "final stretch of the run over which the steady unloading and the regime are measured",
     1e5,
 )
-.with_default(ParamDefault::Number(15.0));
+.with_default(ParamDefault::Number(20.0));
 const FAILURE: ParameterSpec = ParameterSpec::choice(
     "failure",
     "failure of the front-right air spring: leak (ISO 6358 leak to the atmosphere, Fig. 4.20), valve_stuck_admission (levelling valve stuck in admission), deflated_bellows (burst bellows, the corner on its emergency spring)",
@@ -59,9 +59,11 @@ impl ScenarioRunner for Leak {
         vec![
             known::LEAK_SONIC_CONDUCTANCE.with_default(ParamDefault::Optional),
             known::HEAT_TRANSFER_W_PER_K.with_default(ParamDefault::Number(0.0)),
-            known::T_END_S.with_default(ParamDefault::Number(60.0)),
+            // a leak just above the levelling valve's full flow drains bellows and tank for
+            // minutes: 150 s are needed before zones C and D are steady
+            known::T_END_S.with_default(ParamDefault::Number(150.0)),
             known::LOG_INTERVAL_S.with_default(ParamDefault::Number(0.1)),
-            known::RTOL.with_default(ParamDefault::Number(1e-4)),
+            known::RTOL.with_default(ParamDefault::Number(1e-5)),
             WINDOW,
             VALVES,
             FAILURE,
