@@ -169,7 +169,7 @@ fn batch_without_a_file_plans_the_default_study() {
     for scenario in ["loading-", "dqq-", "leak-", "curve-", "comfort-"] {
         assert!(text.contains(scenario), "no {scenario} run in:\n{text}");
     }
-    assert_eq!(text.lines().count(), 42, "{text}");
+    assert_eq!(text.lines().count(), 45, "{text}");
 }
 
 #[test]
