@@ -98,4 +98,4 @@ pub use error::{SolverError, WeightedComponent};
 pub use options::{Index2NewtonNorm, JacobianSource, LinearSolverKind, SolverOptions, Tolerance};
 pub use pattern::{Pattern, PatternBuilder};
 pub use problem::{Dae, EvalError, EventAction, VarKind};
-pub use stats::SolverStats;
+pub use stats::{SolverProfile, SolverStats};

@@ -136,6 +136,11 @@ pub struct SolverOptions {
     pub reuse_model_jacobian: bool,
     /// Steps after which the model Jacobian is re-evaluated at the next refresh.
     pub max_jacobian_age: u64,
+    /// With `reuse_model_jacobian`, keep the stored dF/dy, dF/dy' across an event restart
+    /// (they are re-evaluated as usual when Newton fails with them or they grow old). For
+    /// models whose events switch a few terms (valve zones, contact flags), the first step
+    /// after the event then costs no model Jacobian. `false`: a restart evaluates a new one.
+    pub keep_jacobian_across_events: bool,
     /// Treatment of index-2 multipliers in the Newton convergence test (no effect on models
     /// without `VarKind::AlgebraicIndex2` unknowns).
     pub index2_newton_norm: Index2NewtonNorm,
@@ -180,6 +185,7 @@ impl Default for SolverOptions {
             linear_solver: LinearSolverKind::Auto,
             reuse_model_jacobian: true,
             max_jacobian_age: 50,
+            keep_jacobian_across_events: false,
             index2_newton_norm: Index2NewtonNorm::default(),
             fixed_order: None,
             fixed_step: None,

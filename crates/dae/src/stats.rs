@@ -69,3 +69,53 @@ impl std::fmt::Display for SolverStats {
         )
     }
 }
+
+/// Where the wall time of a run went, and which components set the step size: filled by
+/// every [`crate::Bdf`] (timers cost two clock reads per timed call, the error sums one
+/// multiply-add per component and accepted step). Not part of [`SolverStats`], whose
+/// counters are deterministic.
+#[derive(Clone, Debug, Default)]
+pub struct SolverProfile {
+    /// Wall time in residual evaluations of the Newton iteration (s).
+    pub residual_s: f64,
+    /// Wall time in finite-difference or analytic model Jacobians (s).
+    pub jacobian_s: f64,
+    /// Wall time in numeric LU factorisations (s).
+    pub lu_factor_s: f64,
+    /// Wall time in triangular solves (s).
+    pub lu_solve_s: f64,
+    /// Wall time in event handling: the model's handler and the consistent re-initialisation
+    /// after a restart, with its own matrices (s).
+    pub events_s: f64,
+    /// Per component, Σ over accepted steps of (e_i · w_i)², e the local error estimate at the
+    /// step's order and w the error weight: the components with the largest sums are those
+    /// the error test (‖e‖_WRMS ≤ 1) is spent on.
+    pub error_share: Vec<f64>,
+}
+
+impl SolverProfile {
+    /// The `count` components with the largest share of the error sums, as (index, fraction
+    /// of the total), largest first.
+    pub fn worst_error_components(&self, count: usize) -> Vec<(usize, f64)> {
+        let total: f64 = self.error_share.iter().sum();
+        let mut v: Vec<(usize, f64)> = self
+            .error_share
+            .iter()
+            .enumerate()
+            .map(|(i, s)| (i, if total > 0.0 { s / total } else { 0.0 }))
+            .collect();
+        v.sort_by(|a, b| b.1.total_cmp(&a.1));
+        v.truncate(count);
+        v
+    }
+}
+
+impl std::fmt::Display for SolverProfile {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "residual {:.2} s | jacobian {:.2} s | LU factor {:.2} s | LU solve {:.2} s | events {:.2} s",
+            self.residual_s, self.jacobian_s, self.lu_factor_s, self.lu_solve_s, self.events_s
+        )
+    }
+}

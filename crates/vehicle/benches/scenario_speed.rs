@@ -37,6 +37,27 @@ fn line(name: &str, simulated_s: f64, wall_s: f64, result: &str, stats: &impl st
     );
 }
 
+/// The wall-time split of a running-car run and the unknowns with the largest share of the
+/// local error sums (those that set the step size).
+fn profile(r: &pneumetro_vehicle::track_run::TrackRunResult) {
+    let p = &r.profile;
+    let timed = p.residual_s + p.jacobian_s + p.lu_factor_s + p.lu_solve_s + p.events_s;
+    println!(
+        "    split: {p} | rest {:.2} s (of {:.2} s)",
+        r.wall_time_s - timed,
+        r.wall_time_s
+    );
+    let worst: Vec<String> = p
+        .worst_error_components(12)
+        .into_iter()
+        .map(|(i, f)| {
+            let name = r.unknown_names.get(i).map(String::as_str).unwrap_or("?");
+            format!("{name} {:.1} %", 100.0 * f)
+        })
+        .collect();
+    println!("    error test spent on: {}", worst.join(", "));
+}
+
 fn main() {
     let args: Vec<String> = std::env::args()
         .skip(1)
@@ -103,16 +124,19 @@ fn main() {
         let mut sc = CurveScenario::thesis(track);
         sc.run.heat_transfer_w_per_k = Some(10.0);
         match run_curve(&spec, &sc) {
-            Ok((s, r)) => line(
-                "curve R100 valves h_eq 10",
-                sc.run.t_end_s,
-                r.wall_time_s,
-                &format!(
-                    "roll max {:.4} rad, air injected {:.4} kg (main: 0.0181)",
-                    s.roll_angle_max_rad, s.air_injected_kg
-                ),
-                &r.stats,
-            ),
+            Ok((s, r)) => {
+                line(
+                    "curve R100 valves h_eq 10",
+                    sc.run.t_end_s,
+                    r.wall_time_s,
+                    &format!(
+                        "roll max {:.4} rad, air injected {:.4} kg (main: 0.0181)",
+                        s.roll_angle_max_rad, s.air_injected_kg
+                    ),
+                    &r.stats,
+                );
+                profile(&r);
+            }
             Err(e) => println!("curve: failed: {e}"),
         }
     }
@@ -152,6 +176,7 @@ fn main() {
                     &format!("a_w z (Wk) {} m/s² (main centre: 0.0570)", aw.join(", ")),
                     &r.stats,
                 );
+                profile(&r);
             }
             Err(e) => println!("comfort: failed: {e}"),
         }

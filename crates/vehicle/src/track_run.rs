@@ -14,7 +14,7 @@ use crate::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
 use crate::sampled_run::{AirColumns, push_circuit_log, start_solver};
 use crate::secondary::{PneumaticOptions, PneumaticSecondary};
 use crate::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
-use pneumetro_dae::{Dae, SolverOptions, SolverStats, Tolerance};
+use pneumetro_dae::{Dae, SolverOptions, SolverProfile, SolverStats, Tolerance};
 use pneumetro_multibody::track::Progression;
 use pneumetro_multibody::{body_accelerations, crba, force_element_outputs, point_acceleration};
 use pneumetro_track::Track;
@@ -53,11 +53,16 @@ pub struct TrackRunScenario {
     pub rtol: f64,
     /// Absolute tolerance of the mechanical coordinates and velocities (m, rad, m/s, rad/s).
     pub atol_mechanics: f64,
+    /// Factor on `atol_mechanics` for the wheelset velocities: their bounce, roll and yaw
+    /// modes on the wheel/rail contact stiffness are the fastest of the car and, at the
+    /// common tolerance, set the step size (1.3 ms on the comfort run) while the carbody
+    /// results stay the same to four digits with 100.
+    pub wheelset_rate_atol_factor: f64,
 }
 
 impl TrackRunScenario {
     /// Defaults on `track`: FASTSIM 10 × 10 with the elliptic traction bound, μ = 0.3,
-    /// rtol 1e-4, atol 1e-6, samples every 0.01 s, valves connected, the circuit file's h_eq.
+    /// rtol 1e-4, atol 1e-6 (1e-4 on the wheelset velocities), samples every 0.01 s, valves connected, the circuit file's h_eq.
     pub fn new(track: Arc<Track>, speed_m_per_s: f64, t_end_s: f64) -> Self {
         Self {
             track,
@@ -71,6 +76,7 @@ impl TrackRunScenario {
             output_interval_s: 0.01,
             rtol: 1e-4,
             atol_mechanics: 1e-6,
+            wheelset_rate_atol_factor: 100.0,
         }
     }
 
@@ -81,6 +87,7 @@ impl TrackRunScenario {
             ("output_interval_s", self.output_interval_s),
             ("rtol", self.rtol),
             ("atol_mechanics", self.atol_mechanics),
+            ("wheelset_rate_atol_factor", self.wheelset_rate_atol_factor),
             ("friction", self.friction),
         ];
         for (n, v) in pos {
@@ -263,6 +270,11 @@ pub struct TrackRunResult {
     pub stats: SolverStats,
     /// Wall time of the integration (set-up excluded), s.
     pub wall_time_s: f64,
+    /// Where the solver's wall time went and which unknowns the error test was spent on
+    /// (`SolverProfile::error_share` indexed as [`TrackRunResult::unknown_names`]).
+    pub profile: SolverProfile,
+    /// Names of the unknowns of the running car (`VehicleDae::unknown_names`).
+    pub unknown_names: Vec<String>,
 }
 
 impl TrackRunSetup {
@@ -463,8 +475,24 @@ impl TrackRunSetup {
         for start in [layout.mu, layout.lambda] {
             atol[start..start + nc].fill(1e-3);
         }
+        // wheelset velocities: their modes on the contact stiffness (bounce, roll, yaw) are
+        // fast and need no more than a looser absolute tolerance
+        let atol_ws = sc.atol_mechanics * sc.wheelset_rate_atol_factor;
+        for w in &dae.vehicle().wheelsets {
+            let prefix = format!("{}.", model.tree().body(w.body).name);
+            for k in 0..nv {
+                if model.tree().coordinate_name(k).starts_with(&prefix) {
+                    atol[layout.v + k] = atol_ws;
+                }
+            }
+        }
         let mut opts = SolverOptions::with_tolerances(sc.rtol, Tolerance::PerComponent(atol));
         opts.max_steps = 100_000_000;
+        // the running car's events (valve zones, contact flags) switch a few terms of the
+        // matrix: keep it across them and let only Newton failures refresh it (comfort run:
+        // 1568 → 845 model Jacobians, same results)
+        opts.keep_jacobian_across_events = true;
+        opts.max_jacobian_age = 1000;
         let mut solver = start_solver(dae, opts, &self.y0, &self.yp0)
             .map_err(|message| TrackRunError::Solver { t: 0.0, message })?;
         let mut ws = dae.workspace();
@@ -504,6 +532,8 @@ impl TrackRunSetup {
             air_stored_kg: [stored0, air.stored(&row)],
             stats: solver.stats(),
             wall_time_s: wall,
+            profile: solver.profile().clone(),
+            unknown_names: dae.unknown_names(),
         })
     }
 }

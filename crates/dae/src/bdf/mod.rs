@@ -18,8 +18,8 @@ use crate::error::WeightedComponent;
 use crate::jacobian::JacobianEngine;
 use crate::linear::LinearSolver;
 use crate::{
-    Dae, EventAction, Index2NewtonNorm, JacobianSource, SolverError, SolverOptions, SolverStats,
-    Tolerance,
+    Dae, EventAction, Index2NewtonNorm, JacobianSource, SolverError, SolverOptions, SolverProfile,
+    SolverStats, Tolerance,
 };
 use roots::RootFinder;
 
@@ -195,6 +195,7 @@ pub struct Bdf<D: Dae> {
     last_fired: Vec<i8>,
     roots: RootFinder,
     stats: SolverStats,
+    profile: SolverProfile,
 }
 
 impl<D: Dae> Bdf<D> {
@@ -313,6 +314,10 @@ impl<D: Dae> Bdf<D> {
             last_fired: vec![0; n_roots],
             roots: RootFinder::new(n_roots),
             stats,
+            profile: SolverProfile {
+                error_share: vec![0.0; n],
+                ..Default::default()
+            },
             dae,
         })
     }
@@ -559,6 +564,10 @@ impl<D: Dae> Bdf<D> {
         s.current_step = self.hh;
         s
     }
+    /// Wall time per solver part and error-test shares per component since [`Bdf::new`].
+    pub fn profile(&self) -> &SolverProfile {
+        &self.profile
+    }
     /// The model.
     pub fn dae(&self) -> &D {
         &self.dae
@@ -728,6 +737,13 @@ impl<D: Dae> Bdf<D> {
 
     /// Hands a located root to the model and acts on its answer.
     fn process_event(&mut self, t: f64, t_out: f64) -> Result<EventAction, SolverError> {
+        let started = std::time::Instant::now();
+        let r = self.process_event_untimed(t, t_out);
+        self.profile.events_s += started.elapsed().as_secs_f64();
+        r
+    }
+
+    fn process_event_untimed(&mut self, t: f64, t_out: f64) -> Result<EventAction, SolverError> {
         self.stats.events += 1;
         self.last_fired.copy_from_slice(self.roots.fired());
         // y_ret / yp_ret hold the interpolated state at t (set by the driver)
@@ -758,7 +774,9 @@ impl<D: Dae> Bdf<D> {
                     std::mem::take(&mut self.tempv),
                     std::mem::take(&mut self.delta),
                 );
+                let parts_valid = self.jac_parts_valid;
                 let r = self.set_initial_state(t, &y, &yp);
+                self.jac_parts_valid = parts_valid && self.opts.keep_jacobian_across_events;
                 self.tempv = y;
                 self.delta = yp;
                 r?;

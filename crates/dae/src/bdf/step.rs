@@ -6,6 +6,7 @@
 use super::{Advance, Bdf, MAX_ORDER, StepFailure, Task, UROUND};
 use crate::sparse_lu::LuFailure;
 use crate::{Dae, EvalError, SolverError};
+use std::time::Instant;
 
 /// IDA's ONEPSM: 1 + a hair, for "h is at h_min" tests.
 const ONEPSM: f64 = 1.000001;
@@ -396,10 +397,12 @@ impl<D: Dae> Bdf<D> {
             self.yp[i] = self.yp_predict[i] + self.cj * self.ee[i];
         }
         self.stats.residual_evals += 1;
-        match self
+        let started = Instant::now();
+        let r = self
             .dae
-            .residual(self.tn, &self.yy, &self.yp, &mut self.ws, &mut self.delta)
-        {
+            .residual(self.tn, &self.yy, &self.yp, &mut self.ws, &mut self.delta);
+        self.profile.residual_s += started.elapsed().as_secs_f64();
+        match r {
             Ok(()) => {
                 if self.delta.iter().all(|v| v.is_finite()) {
                     Ok(())
@@ -434,6 +437,7 @@ impl<D: Dae> Bdf<D> {
             self.jcur = false;
         } else {
             self.stats.jacobian_evals += 1;
+            let started = Instant::now();
             let r = if self.opts.reuse_model_jacobian {
                 let r = self.jac.split_matrices(
                     &self.dae,
@@ -465,6 +469,7 @@ impl<D: Dae> Bdf<D> {
                     &mut self.values,
                 )
             };
+            self.profile.jacobian_s += started.elapsed().as_secs_f64();
             self.jcur = true;
             match r {
                 Ok(evals) => self.stats.jacobian_residual_evals += evals,
@@ -483,7 +488,10 @@ impl<D: Dae> Bdf<D> {
             self.jac_age = 0;
         }
         self.stats.lu_factorizations += 1;
-        match self.lu.factorise(&self.values) {
+        let started = Instant::now();
+        let factorised = self.lu.factorise(&self.values);
+        self.profile.lu_factor_s += started.elapsed().as_secs_f64();
+        match factorised {
             Ok(()) => Ok(()),
             Err(LuFailure::StructurallySingular(column)) => {
                 Err(StepFailure::Fatal(SolverError::StructurallySingular {
@@ -558,7 +566,10 @@ impl<D: Dae> Bdf<D> {
                 *d = -*d;
             }
             self.stats.linear_solves += 1;
-            if self.lu.solve_in_place(&mut self.delta).is_err() {
+            let started = Instant::now();
+            let solved = self.lu.solve_in_place(&mut self.delta);
+            self.profile.lu_solve_s += started.elapsed().as_secs_f64();
+            if solved.is_err() {
                 return Err(StepFailure::Convergence);
             }
             if self.opts.linear_solution_scaling && self.cjratio != 1.0 {
@@ -626,7 +637,10 @@ impl<D: Dae> Bdf<D> {
                 *d = -*d;
             }
             self.stats.linear_solves += 1;
-            if self.lu.solve_in_place(&mut self.delta).is_err() {
+            let started = Instant::now();
+            let solved = self.lu.solve_in_place(&mut self.delta);
+            self.profile.lu_solve_s += started.elapsed().as_secs_f64();
+            if solved.is_err() {
                 return Err(StepFailure::Convergence);
             }
             if self.opts.linear_solution_scaling && self.cjratio != 1.0 {
@@ -807,6 +821,12 @@ impl<D: Dae> Bdf<D> {
 
     /// IDACompleteStep: counters, order and step selection, φ update.
     fn complete_step(&mut self) {
+        for i in 0..self.n {
+            if self.in_error_test[i] {
+                let e = self.ee[i] * self.ewt[i];
+                self.profile.error_share[i] += e * e;
+            }
+        }
         self.nst += 1;
         self.stats.steps += 1;
         self.jac_age += 1;
