@@ -14,6 +14,14 @@
 //! 2-core CI machine, shared): dqq all valves 3.6×, no valves 15×; leak 2–5×; loading 60–130×;
 //! curve 27–37×; comfort 20 m/s 7–10×.
 //!
+//! Running car (curve, comfort): each run also prints the wall-time split (residual,
+//! Jacobian, LU factor and solve, events with their re-initialisation) and the unknowns with
+//! the largest share of the local error. Before the wheelset-velocity tolerance and the
+//! Jacobian kept across events (same machine, same load, back to back): comfort 10.7×
+//! (80 685 steps, 1627 Jacobians, 126 200 FD residuals), curve 68×; after: comfort 20.3×
+//! (47 706 steps, 845 Jacobians, 48 000 FD residuals), curve 130×; a_w, roll and air the same
+//! to four digits.
+//!
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort`.
 
