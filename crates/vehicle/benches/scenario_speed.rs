@@ -14,6 +14,14 @@
 //! 2-core CI machine, shared): dqq all valves 3.6×, no valves 15×; leak 2–5×; loading 60–130×;
 //! curve 27–37×; comfort 20 m/s 7–10×.
 //!
+//! Running car (curve, comfort): each run also prints the wall-time split (residual,
+//! Jacobian, LU factor and solve, events with their re-initialisation) and the unknowns with
+//! the largest share of the local error. Before the wheelset-velocity tolerance and the
+//! Jacobian kept across events (same machine, same load, back to back): comfort 10.7×
+//! (80 685 steps, 1627 Jacobians, 126 200 FD residuals), curve 68×; after: comfort 20.3×
+//! (47 706 steps, 845 Jacobians, 48 000 FD residuals), curve 130×; a_w, roll and air the same
+//! to four digits.
+//!
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort`.
 
@@ -35,6 +43,27 @@ fn line(name: &str, simulated_s: f64, wall_s: f64, result: &str, stats: &impl st
         "{name:28} {:8.1} × real time ({simulated_s:.0} s in {wall_s:.2} s); {result}; {stats}",
         simulated_s / wall_s
     );
+}
+
+/// The wall-time split of a running-car run and the unknowns with the largest share of the
+/// local error sums (those that set the step size).
+fn profile(r: &pneumetro_vehicle::track_run::TrackRunResult) {
+    let p = &r.profile;
+    let timed = p.residual_s + p.jacobian_s + p.lu_factor_s + p.lu_solve_s + p.events_s;
+    println!(
+        "    split: {p} | rest {:.2} s (of {:.2} s)",
+        r.wall_time_s - timed,
+        r.wall_time_s
+    );
+    let worst: Vec<String> = p
+        .worst_error_components(12)
+        .into_iter()
+        .map(|(i, f)| {
+            let name = r.unknown_names.get(i).map(String::as_str).unwrap_or("?");
+            format!("{name} {:.1} %", 100.0 * f)
+        })
+        .collect();
+    println!("    error test spent on: {}", worst.join(", "));
 }
 
 fn main() {
@@ -103,16 +132,19 @@ fn main() {
         let mut sc = CurveScenario::thesis(track);
         sc.run.heat_transfer_w_per_k = Some(10.0);
         match run_curve(&spec, &sc) {
-            Ok((s, r)) => line(
-                "curve R100 valves h_eq 10",
-                sc.run.t_end_s,
-                r.wall_time_s,
-                &format!(
-                    "roll max {:.4} rad, air injected {:.4} kg (main: 0.0181)",
-                    s.roll_angle_max_rad, s.air_injected_kg
-                ),
-                &r.stats,
-            ),
+            Ok((s, r)) => {
+                line(
+                    "curve R100 valves h_eq 10",
+                    sc.run.t_end_s,
+                    r.wall_time_s,
+                    &format!(
+                        "roll max {:.4} rad, air injected {:.4} kg (main: 0.0181)",
+                        s.roll_angle_max_rad, s.air_injected_kg
+                    ),
+                    &r.stats,
+                );
+                profile(&r);
+            }
             Err(e) => println!("curve: failed: {e}"),
         }
     }
@@ -152,6 +184,7 @@ fn main() {
                     &format!("a_w z (Wk) {} m/s² (main centre: 0.0570)", aw.join(", ")),
                     &r.stats,
                 );
+                profile(&r);
             }
             Err(e) => println!("comfort: failed: {e}"),
         }
