@@ -5,9 +5,9 @@
 //! diagnosis afterwards.
 //!
 //! CI keeps one dataset of each kind of check (the workspace must pass CI well inside its
-//! 90-minute budget on 2 cores): a null dataset, the mechanisms whose datasets identify
-//! quickly (all but `pipe_wave` and `rubber_viscoelastic`, whose refits simulate the
-//! discretised pipe or many relaxation branches) — each must be named and accepted, its true magnitude parameter inside the
+//! 90-minute budget on 2 cores): a null dataset, every library mechanism but
+//! `rubber_viscoelastic` (whose seed 6301 is named but its loss stiffness's interval misses the
+//! truth by 2 %: not yet recovered) — each must be named and accepted, its true magnitude parameter inside the
 //! reported 95 % interval, with a held-out gain — an out-of-library effect, and the
 //! confusable pair (friction against a viscoelastic loss at one amplitude, then two). The
 //! evaluation-sized sample (20 null seeds, 5 seeds of every library mechanism, with the
@@ -108,6 +108,15 @@ fn leakage_is_recovered() {
 #[test]
 fn emergency_spring_contact_is_recovered() {
     assert_recovered("emergency_spring_contact", 6701);
+}
+
+/// The 10 m line's second resonance that only a discretised pipe captures (thesis §3.3). This
+/// checks the criterion only (named and accepted, truth inside the interval, held-out
+/// gain): on this seed forward selection also accepts two further mechanisms and the verdict is
+/// `unexplained`, a known false-positive weakness of the selection after a pipe refit.
+#[test]
+fn pipe_wave_is_recovered() {
+    assert_recovered("pipe_wave", 6901);
 }
 
 /// An effect outside the library (a load-cell fixture resonance near 13 Hz, the same in every

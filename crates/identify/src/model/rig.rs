@@ -589,7 +589,8 @@ fn integrate_into(
     for &to in out_times {
         if to > t {
             let lim = if samples {
-                ode.stable_dt(y, exc.eval(t).0)
+                // the slow-test bound never exceeds the distributed pipe's Courant limit
+                ode.stable_dt(y, exc.eval(t).0).min(dt_lim)
             } else {
                 dt_lim
             };
