@@ -8,7 +8,7 @@
 //! `cargo run --release -p pneumetro-vehicle --example leak -- [VEHICLE.toml] [T_END_S] [C | valve_stuck_admission | deflated_bellows ...]`
 
 use pneumetro_vehicle::VehicleSpec;
-use pneumetro_vehicle::leak::{DEFAULT_CONDUCTANCES, Failure, LeakPoint, LeakScenario, run_leak};
+use pneumetro_vehicle::leak::{DEFAULT_CONDUCTANCES, Failure, LeakScenario, run_leak};
 use std::path::PathBuf;
 
 fn main() {
@@ -81,35 +81,6 @@ fn main() {
         }
     }
     for p in &failures {
-        details(p);
+        println!("\n{p}");
     }
-}
-
-fn details(p: &LeakPoint) {
-    println!("\n{}:", p.failure.name());
-    for w in &p.wheel_unloading {
-        println!("  unloading {:26} {:+.4}", w.name, w.value);
-    }
-    for (b, z) in p.bellows_pressure_pa.iter().zip(&p.air_spring_z_m) {
-        println!(
-            "  bellows {:12} {:7.3} bar (abs.)   z {:+7.2} mm",
-            b.name,
-            b.value * 1e-5,
-            z.value * 1e3
-        );
-    }
-    for v in p
-        .safety_flow_kg_per_s
-        .iter()
-        .chain(&p.differential_flow_per_valve_kg_per_s)
-    {
-        println!("  {:28} {:8.4} g/s", v.name, v.value * 1e3);
-    }
-    println!(
-        "  roll {:+.5} rad, safety valve acts: {}, differential valve acts: {}, air injected {:.4} kg",
-        p.roll_rad,
-        p.safety_valve_acts(),
-        p.differential_valve_acts(),
-        p.run.air_injected_kg
-    );
 }

@@ -238,6 +238,51 @@ pub struct LeakPoint {
     pub run: DqqRun,
 }
 
+/// A multi-line account of the point: regime, unloading of every wheel, bellows pressures and
+/// deflections, valve and failure-orifice flows.
+impl std::fmt::Display for LeakPoint {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        writeln!(
+            f,
+            "{}: FR unloading {:+.4}, regime {}, drift {:+.4}, roll {:+.5} rad",
+            self.failure.name(),
+            self.unloading,
+            self.regime.name(),
+            self.drift,
+            self.roll_rad
+        )?;
+        for w in &self.wheel_unloading {
+            writeln!(f, "  unloading {:26} {:+.4}", w.name, w.value)?;
+        }
+        for (b, z) in self.bellows_pressure_pa.iter().zip(&self.air_spring_z_m) {
+            writeln!(
+                f,
+                "  bellows {:12} {:7.3} bar (abs.)   z {:+7.2} mm",
+                b.name,
+                b.value * 1e-5,
+                z.value * 1e3
+            )?;
+        }
+        for v in self
+            .safety_flow_kg_per_s
+            .iter()
+            .chain(&self.differential_flow_per_valve_kg_per_s)
+        {
+            writeln!(f, "  {:28} {:8.4} g/s", v.name, v.value * 1e3)?;
+        }
+        write!(
+            f,
+            "  failure orifice {:.4} g/s, levelling valve {:.4} g/s, bumpstop {:.0} N; safety valve acts: {}, differential valve acts: {}, air injected {:.4} kg",
+            self.leak_flow_kg_per_s * 1e3,
+            self.levelling_flow_kg_per_s * 1e3,
+            self.bumpstop_force_n,
+            self.safety_valve_acts(),
+            self.differential_valve_acts(),
+            self.run.air_injected_kg
+        )
+    }
+}
+
 impl LeakPoint {
     /// Whether any safety valve exhausts more than [`SAFETY_FLOW_THRESHOLD_KG_PER_S`].
     pub fn safety_valve_acts(&self) -> bool {

@@ -33,38 +33,7 @@ fn value(list: &[pneumetro_vehicle::leak::NamedValue], name: &str) -> f64 {
 }
 
 fn report(p: &LeakPoint) {
-    println!(
-        "{}: FR unloading {:+.4}, regime {}, drift {:+.4}, roll {:+.5} rad",
-        p.failure.name(),
-        p.unloading,
-        p.regime.name(),
-        p.drift,
-        p.roll_rad
-    );
-    for w in &p.wheel_unloading {
-        println!("  unloading {:24} {:+.4}", w.name, w.value);
-    }
-    for (b, z) in p.bellows_pressure_pa.iter().zip(&p.air_spring_z_m) {
-        println!(
-            "  {:12} {:.4} bar abs., z {:+.2} mm",
-            b.name,
-            b.value * 1e-5,
-            z.value * 1e3
-        );
-    }
-    for v in p
-        .safety_flow_kg_per_s
-        .iter()
-        .chain(&p.differential_flow_per_valve_kg_per_s)
-    {
-        println!("  {:26} {:.4} g/s", v.name, v.value * 1e3);
-    }
-    println!(
-        "  failure orifice {:.4} g/s, levelling valve {:.4} g/s, bumpstop {:.0} N",
-        p.leak_flow_kg_per_s * 1e3,
-        p.levelling_flow_kg_per_s * 1e3,
-        p.bumpstop_force_n
-    );
+    println!("{p}");
 }
 
 #[test]

@@ -191,19 +191,17 @@ impl<'a, S: Secondary> PneumaticPart<'a, S> {
     /// Sets the valve modes from the state `y` at the exchanged kinematics.
     pub fn init_modes(&self, y: &[f64], ws: &mut PneumaticPartWorkspace<S::Workspace>) {
         let t = ws.exchanged.t_s;
-        self.ports_at(t, ws);
-        let PneumaticPartWorkspace {
-            secondary,
-            z,
-            zdot,
-            lever,
-            ..
-        } = ws;
-        let ports = PortState { z, zdot, lever };
+        let (ports, secondary) = self.ports_at(t, ws);
         self.dae.secondary().update_modes(y, &ports, secondary);
     }
 
-    fn ports_at(&self, t: f64, ws: &mut PneumaticPartWorkspace<S::Workspace>) {
+    /// The port kinematics at `t` (held or extrapolated from the last exchange) and the
+    /// circuit's workspace, borrowed side by side.
+    fn ports_at<'w>(
+        &self,
+        t: f64,
+        ws: &'w mut PneumaticPartWorkspace<S::Workspace>,
+    ) -> (PortState<'w>, &'w mut S::Workspace) {
         let e = &ws.exchanged;
         let dt = match self.extrapolation {
             PortExtrapolation::Hold => 0.0,
@@ -216,6 +214,12 @@ impl<'a, S: Secondary> PneumaticPart<'a, S> {
         for j in 0..ws.lever.len() {
             ws.lever[j] = e.lever[j] + dt * e.lever_rate[j];
         }
+        let ports = PortState {
+            z: &ws.z,
+            zdot: &ws.zdot,
+            lever: &ws.lever,
+        };
+        (ports, &mut ws.secondary)
     }
 }
 
@@ -256,15 +260,7 @@ impl<S: Secondary> Dae for PneumaticPart<'_, S> {
         ws: &mut Self::Workspace,
         r: &mut [f64],
     ) -> Result<(), EvalError> {
-        self.ports_at(t, ws);
-        let PneumaticPartWorkspace {
-            secondary,
-            z,
-            zdot,
-            lever,
-            ..
-        } = ws;
-        let ports = PortState { z, zdot, lever };
+        let (ports, secondary) = self.ports_at(t, ws);
         self.dae
             .secondary()
             .residual(t, y, yp, &ports, secondary, r)
@@ -273,15 +269,7 @@ impl<S: Secondary> Dae for PneumaticPart<'_, S> {
         self.dae.secondary().num_roots()
     }
     fn roots(&self, t: f64, y: &[f64], _yp: &[f64], ws: &mut Self::Workspace, g: &mut [f64]) {
-        self.ports_at(t, ws);
-        let PneumaticPartWorkspace {
-            secondary,
-            z,
-            zdot,
-            lever,
-            ..
-        } = ws;
-        let ports = PortState { z, zdot, lever };
+        let (ports, secondary) = self.ports_at(t, ws);
         self.dae.secondary().roots(y, &ports, secondary, g);
     }
     fn handle_event(
