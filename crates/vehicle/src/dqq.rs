@@ -22,7 +22,7 @@ use crate::secondary::{PneumaticOptions, PneumaticSecondary};
 use crate::spec::PneumaticEntry;
 use crate::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
 use nalgebra::{DMatrix, DVector};
-use pneumetro_dae::{Bdf, Dae, SolverOptions, SolverStats, Tolerance};
+use pneumetro_dae::{Bdf, Dae, SolverOptions, SolverProfile, SolverStats, Tolerance};
 use pneumetro_multibody::force_element_outputs;
 use pneumetro_multibody::track::Progression;
 use pneumetro_track::rig::RampShape;
@@ -193,6 +193,18 @@ pub struct DqqScenario {
     /// rate ≈ 1 even with a fresh Jacobian), and about every other step fails. At 1e-5 the
     /// 60 s twist test takes 6–40× less wall time with the same ΔQ/Q.
     pub rtol: f64,
+    /// Absolute tolerance of the mechanical coordinates and velocities (m, rad, m/s, rad/s;
+    /// default 1e-6). At rest the velocities are zero, so the relative part of their error
+    /// weights vanishes and this value alone sets the step: 1e-8 made the standing car take
+    /// 4–7 ms steps for the whole run, limited by the wheelsets' pitch and longitudinal
+    /// velocities (creep-damped modes of no consequence for the wheel loads).
+    pub atol_mechanics: f64,
+    /// Factor on `atol_mechanics` for the wheelset velocities (default 100, as the running
+    /// car): their modes on the contact stiffness are the fastest of the car.
+    pub wheelset_rate_atol_factor: f64,
+    /// Absolute tolerance of the contact multipliers, N (default 1e-3; the wheel loads are
+    /// about 40 kN, so their relative tolerance governs).
+    pub atol_multipliers_n: f64,
 }
 
 impl Default for DqqScenario {
@@ -208,6 +220,9 @@ impl Default for DqqScenario {
             circuit: CircuitEdits::default(),
             output_interval_s: 0.1,
             rtol: 1e-5,
+            atol_mechanics: 1e-6,
+            wheelset_rate_atol_factor: 100.0,
+            atol_multipliers_n: 1e-3,
         }
     }
 }
@@ -218,6 +233,9 @@ impl DqqScenario {
             ("t_end_s", self.t_end_s),
             ("output_interval_s", self.output_interval_s),
             ("rtol", self.rtol),
+            ("atol_mechanics", self.atol_mechanics),
+            ("wheelset_rate_atol_factor", self.wheelset_rate_atol_factor),
+            ("atol_multipliers_n", self.atol_multipliers_n),
         ];
         for (n, v) in pos {
             if !(v.is_finite() && v > 0.0) {
@@ -329,6 +347,10 @@ pub struct DqqRun {
     pub air_stored_kg: [f64; 2],
     /// Solver counters.
     pub stats: SolverStats,
+    /// Wall-time split of the integration and the unknowns' shares of the local error.
+    pub profile: SolverProfile,
+    /// Unknown names (index as in [`SolverProfile::worst_error_components`]).
+    pub unknown_names: Vec<String>,
     /// Wall time of the integration (equilibrium excluded), s.
     pub wall_time_s: f64,
     /// Time reached, s.
@@ -610,6 +632,35 @@ impl DqqSetup {
         solver.reinit(t, &y, &yp).map_err(|e| e.to_string())
     }
 
+    /// Absolute tolerances of the run: the circuit's own scales times rtol (chamber masses
+    /// and energies, flows, accounts), `atol_mechanics` for the coordinates and velocities
+    /// (× `wheelset_rate_atol_factor` for the wheelset velocities), `atol_multipliers_n` for
+    /// the constraint multipliers.
+    pub fn absolute_tolerances(&self) -> Vec<f64> {
+        let dae = &self.dae;
+        let sc = &self.scenario;
+        let mut atol = absolute_tolerances(dae, &self.equilibrium.y, sc.rtol);
+        let model = &dae.vehicle().model;
+        let layout = *dae.layout();
+        let (nv, nc) = (model.nv(), model.nc());
+        for start in [layout.q, layout.v] {
+            atol[start..start + nv].fill(sc.atol_mechanics);
+        }
+        for start in [layout.mu, layout.lambda] {
+            atol[start..start + nc].fill(sc.atol_multipliers_n);
+        }
+        let atol_ws = sc.atol_mechanics * sc.wheelset_rate_atol_factor;
+        for w in &dae.vehicle().wheelsets {
+            let prefix = format!("{}.", model.tree().body(w.body).name);
+            for k in 0..nv {
+                if model.tree().coordinate_name(k).starts_with(&prefix) {
+                    atol[layout.v + k] = atol_ws;
+                }
+            }
+        }
+        atol
+    }
+
     /// Integrates the run; `on_sample(t, values)` receives every sample (values in the order of
     /// [`DqqSetup::channels`]) as soon as it is computed. Returns the summary quantities.
     pub fn run(&self, on_sample: &mut SampleSink<'_>) -> Result<DqqRun, DqqError> {
@@ -617,9 +668,14 @@ impl DqqSetup {
         let sc = &self.scenario;
         let eq = &self.equilibrium;
         let circuit = dae.secondary().circuit();
-        let atol = absolute_tolerances(dae, &eq.y, sc.rtol);
+        let atol = self.absolute_tolerances();
         let mut opts = SolverOptions::with_tolerances(sc.rtol, Tolerance::PerComponent(atol));
         opts.max_steps = 10_000_000;
+        // the valve events switch the terms of one flow element: keep the model Jacobian
+        // across them and let Newton failures refresh it (all valves, 60 s: 545 → 419 model
+        // Jacobians, ΔQ/Q max the same to 1e-4)
+        opts.keep_jacobian_across_events = true;
+        opts.max_jacobian_age = 1000;
         let fail = |t: f64| {
             move |e: pneumetro_dae::SolverError| DqqError::Solver {
                 t,
@@ -651,19 +707,30 @@ impl DqqSetup {
         let n_out = (sc.t_end_s / sc.output_interval_s).round().max(1.0) as usize;
         let start = Instant::now();
         let mut next_corner = 0;
+        // the next corner is a stop time from the start, so that no step (which may run ahead
+        // of the output times) crosses it
+        let arm = |solver: &mut Bdf<&PneumaticDae>, next: usize| -> Result<(), DqqError> {
+            match corners.get(next) {
+                Some(&tc) if tc > solver.t_internal() + 1e-12 => {
+                    solver.set_stop_time(tc).map_err(fail(solver.t()))
+                }
+                _ => Ok(()),
+            }
+        };
+        arm(&mut solver, next_corner)?;
         for k in 1..=n_out {
             let t_out = (k as f64 * sc.output_interval_s).min(sc.t_end_s);
             while next_corner < corners.len() && corners[next_corner] <= t_out + 1e-12 {
                 let tc = corners[next_corner];
                 next_corner += 1;
                 if tc > solver.t() + 1e-12 {
-                    solver.set_stop_time(tc).map_err(fail(solver.t()))?;
                     solver.solve_to(tc).map_err(fail(solver.t()))?;
                 }
                 if impacts {
                     self.restart_after_impact(&mut solver)
                         .map_err(|message| DqqError::Solver { t: tc, message })?;
                 }
+                arm(&mut solver, next_corner)?;
             }
             if solver.t() < t_out - 1e-12 {
                 solver.solve_to(t_out).map_err(fail(solver.t()))?;
@@ -696,6 +763,8 @@ impl DqqSetup {
             air_exhausted_kg: air.exhausted(&row),
             air_stored_kg: [stored0, air.stored(&row)],
             stats: solver.stats(),
+            profile: solver.profile().clone(),
+            unknown_names: dae.unknown_names(),
             wall_time_s: wall,
             t_end_s: sc.t_end_s,
         })

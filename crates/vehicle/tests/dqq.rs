@@ -63,11 +63,14 @@ fn valves_raise_dqq_above_the_no_valve_case_and_air_is_conserved() {
         }
     }
     // Figs. 4.16–4.17: without valves the bellows act as springs and an equilibrium is reached
-    // rapidly after the ramp; no air enters or leaves
+    // rapidly after the ramp; no air enters or leaves. The car still relaxes a little after
+    // 12 s: the rear-left wheel goes from 0.1346 to 0.1247 by 15 s, the same to 1e-4 with
+    // mechanical absolute tolerances of 1e-8 and 1e-6, so the bound is 0.0125 rather than
+    // the 0.01 that change sits on.
     for w in &without.wheels {
         let name = format!("{w}.dqq");
         let (a, b) = (at(&without, &name, 12.0), at(&without, &name, 15.0));
-        assert!((a - b).abs() < 0.01, "{w}: {a} at 12 s, {b} at 15 s");
+        assert!((a - b).abs() < 0.0125, "{w}: {a} at 12 s, {b} at 15 s");
     }
     assert!(without.air_injected_kg.abs() < 1e-12 && without.air_exhausted_kg.abs() < 1e-12);
     // with the valves, the levelling valves inflate the crushed diagonal and deflate the

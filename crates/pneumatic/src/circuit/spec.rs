@@ -185,7 +185,11 @@ pub struct OptionsSpec {
     /// Adds per-chamber states for the work p dV and the heat lost, to close the energy balance.
     #[serde(default)]
     pub energy_accounting: bool,
-    /// Default pressure difference below which √Δp laws are regularised [Pa].
+    /// Default pressure difference below which √Δp laws are regularised [Pa]. The default,
+    /// 10 Pa, is the pressure drop of the 9 mm orifice of thesis Table 4.2 at the onset of
+    /// fully turbulent flow (Re 4000; Re 2300 gives 3.3 Pa, see
+    /// `IncompressiblePipe::transition_pressure_drop`). Below it the flow is laminar, linear
+    /// in Δp, as the regularisation makes it; a wider regularisation has no physical basis.
     #[serde(default = "default_dp_small")]
     pub dp_small_pa: f64,
     /// Default flow below which upwinding is blended [kg/s].

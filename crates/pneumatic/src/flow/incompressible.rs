@@ -38,6 +38,22 @@ impl IncompressiblePipe {
                     / (2.0 * density_kg_per_m3 * a * a))
     }
 
+    /// Pressure drop of Eq. 2.17 at the flow of Reynolds number `reynolds`,
+    /// Δp = ξ q²/(2ρA²) with q = Re π d μ / 4 (Re = 4q/(π d μ), d = √(4A/π) the bore) [Pa]:
+    /// the physical scale below which the flow leaves the turbulent √Δp law, i.e. the
+    /// largest regularisation width of [`IncompressiblePipe::algebraic_flow`] that physics
+    /// supports.
+    pub fn transition_pressure_drop(
+        &self,
+        density_kg_per_m3: f64,
+        reynolds: f64,
+        dynamic_viscosity_pa_s: f64,
+    ) -> f64 {
+        let d = (4.0 * self.area_m2 / std::f64::consts::PI).sqrt();
+        let q = reynolds * std::f64::consts::PI * d * dynamic_viscosity_pa_s / 4.0;
+        self.loss_coefficient * q * q / (2.0 * density_kg_per_m3 * self.area_m2 * self.area_m2)
+    }
+
     /// Delay parameter α = ξ/(2ρAL) [1/kg] (Eq. 2.28): Eq. 2.16 reads dq/dt = α(q_alg² − q|q|).
     pub fn delay_parameter(&self, density_kg_per_m3: f64) -> f64 {
         self.loss_coefficient / (2.0 * density_kg_per_m3 * self.area_m2 * self.length_m)
@@ -71,5 +87,28 @@ mod tests {
         let lhs = pipe.flow_derivative(rho, dp, qd, 0.0);
         let rhs = alpha * (q * q - qd * qd);
         assert!((lhs - rhs).abs() < 1e-9 * rhs.abs());
+    }
+
+    /// The 9 mm, ζ 1.5 orifice of Table 4.2 at the bellows pressure of the empty car (4.1 bar
+    /// absolute, 293 K, μ = 1.81e-5 Pa·s): the laminar–turbulent transition of pipe flow
+    /// (Re 2300, q = 0.29 g/s) is at Δp ≈ 3.3 Pa and fully turbulent flow (Re 4000) at
+    /// Δp ≈ 10 Pa, the default `dp_small_pa`. A wider regularisation has no physical basis.
+    #[test]
+    fn transition_pressure_drop_of_the_table_4_2_orifice() {
+        let d = 0.009;
+        let pipe = IncompressiblePipe {
+            area_m2: std::f64::consts::PI * d * d / 4.0,
+            length_m: 1.0,
+            loss_coefficient: 1.5,
+        };
+        let rho = 4.1e5 / (287.1 * 293.15);
+        let laminar = pipe.transition_pressure_drop(rho, 2300.0, 1.81e-5);
+        let turbulent = pipe.transition_pressure_drop(rho, 4000.0, 1.81e-5);
+        assert!((laminar - 3.3).abs() < 0.1, "Re 2300: {laminar} Pa");
+        assert!((turbulent - 10.0).abs() < 0.3, "Re 4000: {turbulent} Pa");
+        // the law at that flow is the turbulent one: q = Re π d μ / 4 gives back Δp
+        let q = 4000.0 * std::f64::consts::PI * d * 1.81e-5 / 4.0;
+        let back = pipe.algebraic_flow(rho, turbulent, 1e-9);
+        assert!((back / q - 1.0).abs() < 1e-6);
     }
 }
