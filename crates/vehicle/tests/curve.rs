@@ -12,10 +12,13 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 fn spec() -> VehicleSpec {
-    VehicleSpec::from_file(&PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../vehicles/metro_reference.toml"
-    )))
+    vehicle("metro_reference.toml")
+}
+
+fn vehicle(file: &str) -> VehicleSpec {
+    VehicleSpec::from_file(
+        &PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../vehicles")).join(file),
+    )
     .unwrap()
 }
 
@@ -173,4 +176,72 @@ fn in_the_steady_arc_every_body_keeps_its_yaw_relative_to_its_track_frame() {
         // wheelbase (tens of mrad), nowhere near the 0.1 rad of a car left behind
         assert!(b.abs() < 0.03, "{n}: {b} rad");
     }
+}
+
+/// Left–right tank pressure difference of the rear (four-point) bogie at the end of the short
+/// arc with valves, Pa, and the largest rear differential-valve flow of the run, kg/s.
+fn rear_bogie_pressure_difference(file: &str, h: f64) -> (f64, f64) {
+    use pneumetro_vehicle::curve::CurveSetup;
+    let mut sc = CurveScenario::thesis(short_curve());
+    sc.run.heat_transfer_w_per_k = Some(h);
+    sc.run.t_end_s = 17.5;
+    let setup = CurveSetup::new(&vehicle(file), &sc).unwrap();
+    let ch = |n: &str| {
+        setup
+            .run
+            .channel(n)
+            .unwrap_or_else(|| panic!("no channel {n}"))
+    };
+    let (left, right) = (
+        ch("tank_rear_left.pressure_pa"),
+        ch("tank_rear_right.pressure_pa"),
+    );
+    // the differential valve passes air either way: one element per direction
+    let flows = [
+        ch("differential_valve_rear.a_to_b.mass_flow_kg_per_s"),
+        ch("differential_valve_rear.b_to_a.mass_flow_kg_per_s"),
+    ];
+    let arc_end = setup.timing.arc_end_s;
+    let (mut dp, mut flow_max) = (f64::NAN, 0.0_f64);
+    setup
+        .run
+        .run(&mut |t, row| {
+            if t <= arc_end + 1e-9 {
+                dp = row[right] - row[left];
+            }
+            for &f in &flows {
+                flow_max = flow_max.max(row[f].abs());
+            }
+            Ok(())
+        })
+        .unwrap();
+    println!(
+        "{file}, h_eq {h:.0e} W/K: rear bogie right − left tank pressure {dp:.0} Pa at the arc end, differential valve flow max {flow_max:.2e} kg/s"
+    );
+    (dp, flow_max)
+}
+
+#[test]
+fn the_three_point_bogie_with_two_valves_doubles_the_pressure_difference_below_the_differential_valve_set()
+ {
+    // Thesis §4.4.3 (curve with valves): on the three-point car "the pressure difference will
+    // also be more important" on the bogie with two levelling valves, which then compensates
+    // for the whole roll moment alone (§1.3.2, §4.4.1), and this "can cause some problems when
+    // considering a full carbody because the pressure differential valve can be engaged": in
+    // the empty car of the curve runs (Table 4.1) the 2.25 bar differential valve (Table 4.2)
+    // stays closed. A car sized to the air of Table 4.3 (about +70 kPa in each outer bellows
+    // of the four-point car; bellows at ±0.8 m and the centre of mass 2.6 m above rail, see
+    // README "Curve air against Table 4.3") reaches 245 kPa on this bogie and opens it empty.
+    let h = 1e4; // the largest air use of Table 4.3
+    let (four_point, _) = rear_bogie_pressure_difference("metro_reference.toml", h);
+    let (three_point, flow) = rear_bogie_pressure_difference("metro_three_point_front.toml", h);
+    // outer (right, the curve turns left) bellows inflated, inner deflated
+    assert!(four_point > 2.0e4, "four-point: {four_point} Pa");
+    assert!(
+        three_point > 1.6 * four_point && three_point < 2.4 * four_point,
+        "three-point {three_point} Pa vs four-point {four_point} Pa: expected about twice"
+    );
+    // set pressure of the differential valve, Table 4.2
+    assert!(three_point < 2.25e5, "{three_point} Pa");
+    assert!(flow < 1e-6, "differential valve opened: {flow} kg/s");
 }
