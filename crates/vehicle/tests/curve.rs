@@ -245,3 +245,54 @@ fn the_three_point_bogie_with_two_valves_doubles_the_pressure_difference_below_t
     assert!(three_point < 2.25e5, "{three_point} Pa");
     assert!(flow < 1e-6, "differential valve opened: {flow} kg/s");
 }
+
+/// Largest |z| of any air spring over a short-arc run without valves, m, and the largest roll.
+fn largest_stroke_without_valves(file: &str, h: f64) -> (f64, f64) {
+    use pneumetro_vehicle::curve::CurveSetup;
+    let mut sc = CurveScenario::thesis(short_curve());
+    sc.run.valves = false;
+    sc.run.heat_transfer_w_per_k = Some(h);
+    sc.run.t_end_s = 17.5;
+    let setup = CurveSetup::new(&vehicle(file), &sc).unwrap();
+    let strokes: Vec<usize> = ["front_left", "front_right", "rear_left", "rear_right"]
+        .iter()
+        .map(|n| setup.run.channel(&format!("{n}.z_m")).unwrap())
+        .collect();
+    let roll = setup.run.channel("carbody.roll_rad").unwrap();
+    let (mut z_max, mut roll_max) = (0.0_f64, 0.0_f64);
+    setup
+        .run
+        .run(&mut |_, row| {
+            for &i in &strokes {
+                z_max = z_max.max(row[i].abs());
+            }
+            roll_max = roll_max.max(row[roll].abs());
+            Ok(())
+        })
+        .unwrap();
+    println!(
+        "{file}, no valves, h_eq {h:.0e} W/K: largest stroke {z_max:.4} m, largest roll {roll_max:.5} rad"
+    );
+    (z_max, roll_max)
+}
+
+#[test]
+fn without_valves_only_the_three_point_car_reaches_the_bumpstop_clearance() {
+    // Thesis §4.4.2 (Fig. 4.23, valves disconnected): "the roll angle for the three-point
+    // morphology is larger since only the bogie equipped with two levelling valves compensates
+    // for the lateral acceleration. In the present case, the bump stops are not taken into
+    // account. Otherwise, the roll angle would have been more limited": the three-point car's
+    // strokes reach the ±20 mm bumpstop clearance (§4.1.2), the four-point car's, of which
+    // nothing of the kind is said, stay inside it. (A car sized to the air of Table 4.3 goes
+    // beyond 20 mm on the four-point circuit, see README "Curve air against Table 4.3".)
+    let h = 1e4; // near-isothermal: the softest volume stiffness, the largest strokes
+    let (z4, roll4) = largest_stroke_without_valves("metro_reference.toml", h);
+    let (z3, roll3) = largest_stroke_without_valves("metro_three_point_front.toml", h);
+    assert!(
+        roll3 > 1.2 * roll4,
+        "roll three-point {roll3} vs four-point {roll4}"
+    );
+    assert!(z4 < 0.020 && z4 > 0.010, "four-point stroke {z4} m");
+    // our bumpstops are fitted (2 MN/m, smooth over 1 mm): the stroke stops at the clearance
+    assert!(z3 > 0.019, "three-point stroke {z3} m");
+}
