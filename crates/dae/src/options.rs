@@ -152,6 +152,12 @@ pub struct SolverOptions {
     /// Return from `solve_to` after every handled event (`SolveOutcome::Event`), not only at
     /// t_out, a stop time or an `EventAction::Stop`.
     pub return_on_events: bool,
+    /// After an event with `EventAction::Restart`, fail with the initialisation's
+    /// `SolverError::InitialConditions` when the consistent re-initialisation does not
+    /// converge. `false`: go on from the handler's values and count the case in
+    /// `SolverStats::event_ic_failures` (models whose singular algebraic block the
+    /// initialisation cannot treat, while their handler leaves the values consistent).
+    pub fail_on_event_ic_failure: bool,
 }
 
 impl Default for SolverOptions {
@@ -190,6 +196,7 @@ impl Default for SolverOptions {
             fixed_order: None,
             fixed_step: None,
             return_on_events: false,
+            fail_on_event_ic_failure: false,
         }
     }
 }

@@ -49,6 +49,15 @@ pub enum EventAction {
     /// consistent (e.g. its own kinematic projection of an index-2 multibody state): restart
     /// the BDF at order 1 from the values as given, without the solver's initialisation.
     RestartConsistent,
+    /// The discrete mode changed but the residual is continuous across the switch: the
+    /// switched term vanishes at the root (a valve zone opening or closing at the edge of its
+    /// dead band, where the flow characteristic is zero, thesis Fig. 2.22). y and y' stay
+    /// consistent, so no re-initialisation is needed and the BDF history is kept: the solver
+    /// moves back from t_n to the event time on the interpolating polynomial of the last step
+    /// (which held in the old mode up to the event) and goes on from there in the new mode
+    /// with the same order and step size. The handler must not change y or y' (if it does,
+    /// the solver restarts as for [`EventAction::Restart`]).
+    ContinueSwitched,
     /// Stop the integration at the event time.
     Stop,
 }
@@ -125,6 +134,12 @@ pub trait Dae: Sync {
     /// They may depend on the discrete mode held in `ws` and must be continuous within a mode.
     fn roots(&self, _t: f64, _y: &[f64], _yp: &[f64], _ws: &mut Self::Workspace, _g: &mut [f64]) {}
 
+    /// What each root function is (length [`Dae::num_roots`]), for diagnostics: the solver
+    /// counts the firings of each one (`SolverStats::root_firings`). Default `g[i]`.
+    fn root_names(&self) -> Vec<String> {
+        (0..self.num_roots()).map(|i| format!("g[{i}]")).collect()
+    }
+
     /// Called at a located root. `fired[i]` is +1 (g_i rose through zero), −1 (fell) or 0.
     /// May change the discrete mode in `ws` and the state `y`, `yp` in place.
     fn handle_event(
@@ -188,6 +203,9 @@ macro_rules! forward_dae {
             }
             fn roots(&self, t: f64, y: &[f64], yp: &[f64], ws: &mut Self::Workspace, g: &mut [f64]) {
                 (**self).roots(t, y, yp, ws, g)
+            }
+            fn root_names(&self) -> Vec<String> {
+                (**self).root_names()
             }
             fn handle_event(
                 &self,

@@ -35,6 +35,16 @@ pub struct SolverStats {
     pub events: u64,
     /// Restarts at order 1 (events with `Restart*` and calls of `reinit`).
     pub restarts: u64,
+    /// Events whose handler switched a mode continuously (`EventAction::ContinueSwitched`):
+    /// the BDF history, order and step were kept.
+    pub continuous_switches: u64,
+    /// Restarts after an event (`EventAction::Restart`) whose consistent re-initialisation
+    /// failed with `SolverError::InitialConditions` and that went on from the values as
+    /// given (the model's handler left them consistent, e.g. an index-2 multibody state the
+    /// initialisation cannot treat): counted so a run can report it.
+    pub event_ic_failures: u64,
+    /// Per root function (indexed as `Dae::root_names`): how many located events it fired in.
+    pub root_firings: Vec<u64>,
     /// Newton iterations of the consistent initialisation.
     pub ic_newton_iters: u64,
     /// Colours (= residual evaluations per FD Jacobian); 0 with an analytic Jacobian.
@@ -55,7 +65,7 @@ impl std::fmt::Display for SolverStats {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "steps {} | res {} (+{} FD) | jac {} | LU {} | Newton {} | conv fails {} | err fails {} | roots {} | events {}",
+            "steps {} | res {} (+{} FD) | jac {} | LU {} | Newton {} | conv fails {} | err fails {} | roots {} | events {} (restarts {}, continuous {}, IC failed {})",
             self.steps,
             self.residual_evals,
             self.jacobian_residual_evals,
@@ -65,7 +75,10 @@ impl std::fmt::Display for SolverStats {
             self.newton_conv_fails,
             self.error_test_fails,
             self.root_evals,
-            self.events
+            self.events,
+            self.restarts,
+            self.continuous_switches,
+            self.event_ic_failures
         )
     }
 }

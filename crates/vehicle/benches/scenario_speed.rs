@@ -22,8 +22,25 @@
 //! (47 706 steps, 845 Jacobians, 48 000 FD residuals), curve 130×; a_w, roll and air the same
 //! to four digits.
 //!
+//! Each running-car run also prints how often each root function fired. On the comfort run
+//! all 730 events (105 s at 20 m/s; 590 at 10 m/s) are the levelling-valve dead-band edges
+//! (lever ±3 mm), front valves about twice as often as rear ones: the secondary suspension
+//! stroke excited by the track irregularities crosses the dead band. Every event restarted
+//! the integrator at order 1 and its consistent re-initialisation failed (730 of 730, then
+//! ignored). The flow of a valve is zero at its dead-band edge (the switch is C0), so the
+//! switches now keep the BDF history (`EventAction::ContinueSwitched`). Measured back to back
+//! with `-- baseline comfort curve loading` (`[restart]` = before; shared 2-core machine under
+//! the load of other builds, so the absolute factors are low): comfort 20 m/s 7.9× → 26.0×
+//! (13.35 → 4.04 s; 47 706 → 29 243 steps, 7498 → 281 LU, 845 → 83 Jacobians), a_w z
+//! centre/front/rear 0.0570/0.0966/0.0628 m/s² before and after; comfort 10 m/s 12.6× → 16.6×,
+//! a_w centre 0.0216 both, rear 0.0374 → 0.0375; curve (4 events) 54× → 39× within the noise
+//! of the machine (steps 4436 → 4450), roll 0.0140 rad and air 0.0181 kg both; loading
+//! 135× → 131× (81 events; steps 20 658 → 19 041), air 0.3147 kg both.
+//!
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
-//! name parts to run only those: `-- dqq leak loading curve comfort`.
+//! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
+//! 10 m/s, `comfort10` only that), and add `baseline` to run loading, curve and comfort first
+//! with a restart at every valve switch.
 
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::comfort_run::{ComfortRunScenario, run_comfort};
@@ -64,6 +81,12 @@ fn profile(r: &pneumetro_vehicle::track_run::TrackRunResult) {
         })
         .collect();
     println!("    error test spent on: {}", worst.join(", "));
+    let firings: Vec<String> = r
+        .root_firings()
+        .into_iter()
+        .map(|(name, n)| format!("{name} {n}"))
+        .collect();
+    println!("    root firings: {}", firings.join(", "));
 }
 
 fn main() {
@@ -108,20 +131,30 @@ fn main() {
             Err(e) => println!("leak: failed: {e}"),
         }
     }
+    // `baseline`: each of loading, curve and comfort also runs first with a restart of the
+    // integrator at every valve switch (the behaviour before `EventAction::ContinueSwitched`)
+    let variants: &[(bool, &str)] = if args.iter().any(|a| a == "baseline") {
+        &[(true, " [restart]"), (false, "")]
+    } else {
+        &[(false, "")]
+    };
     if want("loading") {
-        let sc = LoadingScenario {
-            heat_transfer_w_per_k: Some(10.0),
-            ..Default::default()
-        };
-        match run_loading(&spec, &sc) {
-            Ok(r) => line(
-                "loading h_eq 10",
-                r.times.last().copied().unwrap_or(0.0),
-                r.wall_time_s,
-                &format!("air injected {:.4} kg", r.air_injected_kg),
-                &r.stats,
-            ),
-            Err(e) => println!("loading: failed: {e}"),
+        for &(restart, tag) in variants {
+            let sc = LoadingScenario {
+                heat_transfer_w_per_k: Some(10.0),
+                restart_on_valve_switches: restart,
+                ..Default::default()
+            };
+            match run_loading(&spec, &sc) {
+                Ok(r) => line(
+                    &format!("loading h_eq 10{tag}"),
+                    r.times.last().copied().unwrap_or(0.0),
+                    r.wall_time_s,
+                    &format!("air injected {:.4} kg", r.air_injected_kg),
+                    &r.stats,
+                ),
+                Err(e) => println!("loading: failed: {e}"),
+            }
         }
     }
     if want("curve") {
@@ -129,64 +162,80 @@ fn main() {
             pneumetro_track::Track::from_file(root("tracks/thesis_curve_r100.toml"))
                 .expect("curve track"),
         );
-        let mut sc = CurveScenario::thesis(track);
-        sc.run.heat_transfer_w_per_k = Some(10.0);
-        match run_curve(&spec, &sc) {
-            Ok((s, r)) => {
-                line(
-                    "curve R100 valves h_eq 10",
-                    sc.run.t_end_s,
-                    r.wall_time_s,
-                    &format!(
-                        "roll max {:.4} rad, air injected {:.4} kg (main: 0.0181)",
-                        s.roll_angle_max_rad, s.air_injected_kg
-                    ),
-                    &r.stats,
-                );
-                profile(&r);
+        for &(restart, tag) in variants {
+            let mut sc = CurveScenario::thesis(track.clone());
+            sc.run.heat_transfer_w_per_k = Some(10.0);
+            sc.run.restart_on_valve_switches = restart;
+            match run_curve(&spec, &sc) {
+                Ok((s, r)) => {
+                    line(
+                        &format!("curve R100 valves h_eq 10{tag}"),
+                        sc.run.t_end_s,
+                        r.wall_time_s,
+                        &format!(
+                            "roll max {:.4} rad, air injected {:.4} kg (main: 0.0140 rad, 0.0181 kg)",
+                            s.roll_angle_max_rad, s.air_injected_kg
+                        ),
+                        &r.stats,
+                    );
+                    profile(&r);
+                }
+                Err(e) => println!("curve: failed: {e}"),
             }
-            Err(e) => println!("curve: failed: {e}"),
         }
     }
-    if want("comfort") {
+    for (part, speed, reference) in [
+        (
+            "comfort",
+            20.0,
+            "main: centre 0.0570, front 0.0966, rear 0.0628",
+        ),
+        ("comfort10", 10.0, "main: centre 0.0216"),
+    ] {
+        if !(want(part) || (part == "comfort10" && args.iter().any(|a| a == "comfort"))) {
+            continue;
+        }
         let track = Arc::new(
             pneumetro_track::Track::from_file(root("tracks/thesis_comfort_ore_low.toml"))
                 .expect("comfort track"),
         );
-        let sc = ComfortRunScenario::thesis(track, 20.0, 100.0);
-        match run_comfort(&spec, &sc) {
-            Ok((series, r)) => {
-                let options = pneumetro_comfort::metrics::EvaluationOptions {
-                    warm_up_s: sc.warm_up_s,
-                    ..Default::default()
-                };
-                let g = spec.gravity_m_per_s2;
-                let aw: Vec<String> = series
-                    .iter()
-                    .map(|s| {
-                        let z: Vec<f64> = s.xyz_m_per_s2[2].iter().map(|a| a - g).collect();
-                        let a = pneumetro_comfort::metrics::evaluate_axis(
-                            "floor",
-                            &z,
-                            sc.sample_rate_hz(),
-                            pneumetro_comfort::Weighting::Wk,
-                            &options,
-                        )
-                        .map(|m| m.a_w_m_s2)
-                        .unwrap_or(f64::NAN);
-                        format!("{} {a:.4}", s.name)
-                    })
-                    .collect();
-                line(
-                    "comfort 20 m/s FASTSIM",
-                    sc.run.t_end_s,
-                    r.wall_time_s,
-                    &format!("a_w z (Wk) {} m/s² (main centre: 0.0570)", aw.join(", ")),
-                    &r.stats,
-                );
-                profile(&r);
+        for &(restart, tag) in variants {
+            let mut sc = ComfortRunScenario::thesis(track.clone(), speed, 100.0);
+            sc.run.restart_on_valve_switches = restart;
+            match run_comfort(&spec, &sc) {
+                Ok((series, r)) => {
+                    let options = pneumetro_comfort::metrics::EvaluationOptions {
+                        warm_up_s: sc.warm_up_s,
+                        ..Default::default()
+                    };
+                    let g = spec.gravity_m_per_s2;
+                    let aw: Vec<String> = series
+                        .iter()
+                        .map(|s| {
+                            let z: Vec<f64> = s.xyz_m_per_s2[2].iter().map(|a| a - g).collect();
+                            let a = pneumetro_comfort::metrics::evaluate_axis(
+                                "floor",
+                                &z,
+                                sc.sample_rate_hz(),
+                                pneumetro_comfort::Weighting::Wk,
+                                &options,
+                            )
+                            .map(|m| m.a_w_m_s2)
+                            .unwrap_or(f64::NAN);
+                            format!("{} {a:.4}", s.name)
+                        })
+                        .collect();
+                    line(
+                        &format!("comfort {speed} m/s FASTSIM{tag}"),
+                        sc.run.t_end_s,
+                        r.wall_time_s,
+                        &format!("a_w z (Wk) {} m/s² ({reference})", aw.join(", ")),
+                        &r.stats,
+                    );
+                    profile(&r);
+                }
+                Err(e) => println!("comfort: failed: {e}"),
             }
-            Err(e) => println!("comfort: failed: {e}"),
         }
     }
 }

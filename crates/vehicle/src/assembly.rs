@@ -42,6 +42,7 @@ pub struct VehicleDae<S: Secondary> {
     kinds: Vec<VarKind>,
     pattern: Pattern,
     n_mech_roots: usize,
+    restart_on_continuous_switches: bool,
 }
 
 impl<S: Secondary> VehicleDae<S> {
@@ -117,7 +118,16 @@ impl<S: Secondary> VehicleDae<S> {
             sec_offset,
             kinds,
             n_mech_roots,
+            restart_on_continuous_switches: false,
         }
+    }
+
+    /// Restart the integrator (order 1, consistent re-initialisation) also after the mode
+    /// switches that leave the residual continuous (valve zones of a pneumatic circuit, see
+    /// [`Secondary::switches_are_continuous`]), as before `EventAction::ContinueSwitched`
+    /// existed: for back-to-back comparisons. Default `false`.
+    pub fn set_restart_on_continuous_switches(&mut self, restart: bool) {
+        self.restart_on_continuous_switches = restart;
     }
 
     /// The vehicle.
@@ -293,10 +303,25 @@ impl<S: Secondary> Dae for VehicleDae<S> {
         let (fm, fs) = fired.split_at(self.n_mech_roots);
         let a = handle_force_events(model, &mut ws.data, t, &ws.inputs, lambda, fm);
         let b = self.secondary.handle_roots(fs, &mut ws.secondary);
-        Ok(if a || b {
-            EventAction::Restart
-        } else {
-            EventAction::Continue
+        let continuous =
+            self.secondary.switches_are_continuous() && !self.restart_on_continuous_switches;
+        Ok(match (a, b) {
+            (false, false) => EventAction::Continue,
+            // a valve opening or closing at zero flow: y, y' stay consistent
+            (false, true) if continuous => EventAction::ContinueSwitched,
+            _ => EventAction::Restart,
         })
+    }
+    fn root_names(&self) -> Vec<String> {
+        let model = &self.vehicle.model;
+        let mut names = vec![String::new(); self.n_mech_roots];
+        for (k, f) in model.forces().iter().enumerate() {
+            let r0 = model.force_offsets(k).1;
+            for j in 0..f.num_roots() {
+                names[r0 + j] = format!("{}.g[{j}]", f.name());
+            }
+        }
+        names.extend(self.secondary.root_names());
+        names
     }
 }

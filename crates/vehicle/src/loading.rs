@@ -54,6 +54,10 @@ pub struct LoadingScenario {
     pub output_interval_s: f64,
     /// Relative tolerance of the integrator.
     pub rtol: f64,
+    /// Restart the integrator at every valve switch, as before the switches kept the BDF
+    /// history (`VehicleDae::set_restart_on_continuous_switches`): for back-to-back speed
+    /// comparisons only. Default `false`.
+    pub restart_on_valve_switches: bool,
 }
 
 impl Default for LoadingScenario {
@@ -73,6 +77,7 @@ impl Default for LoadingScenario {
             load_point_xz_m: [0.0, -0.7],
             output_interval_s: 0.1,
             rtol: 1e-6,
+            restart_on_valve_switches: false,
         }
     }
 }
@@ -231,7 +236,9 @@ pub fn loading_dae(
             heat_transfer_w_per_k: sc.heat_transfer_w_per_k,
         },
     )?;
-    Ok(VehicleDae::new(vehicle, sec))
+    let mut dae = VehicleDae::new(vehicle, sec);
+    dae.set_restart_on_continuous_switches(sc.restart_on_valve_switches);
+    Ok(dae)
 }
 
 /// Absolute tolerances: 1e-8 m (rad, m/s) for the mechanics, rtol × the circuit's own scales.

@@ -58,6 +58,10 @@ pub struct TrackRunScenario {
     /// common tolerance, set the step size (1.3 ms on the comfort run) while the carbody
     /// results stay the same to four digits with 100.
     pub wheelset_rate_atol_factor: f64,
+    /// Restart the integrator at every valve switch, as before the switches kept the BDF
+    /// history (`VehicleDae::set_restart_on_continuous_switches`): for back-to-back speed
+    /// comparisons only. Default `false`.
+    pub restart_on_valve_switches: bool,
 }
 
 impl TrackRunScenario {
@@ -77,6 +81,7 @@ impl TrackRunScenario {
             rtol: 1e-4,
             atol_mechanics: 1e-6,
             wheelset_rate_atol_factor: 100.0,
+            restart_on_valve_switches: false,
         }
     }
 
@@ -189,7 +194,9 @@ fn build(
             heat_transfer_w_per_k: sc.heat_transfer_w_per_k,
         },
     )?;
-    Ok(VehicleDae::new(vehicle, sec))
+    let mut dae = VehicleDae::new(vehicle, sec);
+    dae.set_restart_on_continuous_switches(sc.restart_on_valve_switches);
+    Ok(dae)
 }
 
 /// Longitudinal stiffness of the speed hold, N/m: 1.4 kN of curving resistance on R = 100 m
@@ -275,6 +282,24 @@ pub struct TrackRunResult {
     pub profile: SolverProfile,
     /// Names of the unknowns of the running car (`VehicleDae::unknown_names`).
     pub unknown_names: Vec<String>,
+    /// Names of the root functions (`Dae::root_names`), indexed as
+    /// `SolverStats::root_firings`.
+    pub root_names: Vec<String>,
+}
+
+impl TrackRunResult {
+    /// The root functions that fired, as (name, firings), most frequent first.
+    pub fn root_firings(&self) -> Vec<(&str, u64)> {
+        let mut v: Vec<(&str, u64)> = self
+            .root_names
+            .iter()
+            .map(String::as_str)
+            .zip(self.stats.root_firings.iter().copied())
+            .filter(|(_, n)| *n > 0)
+            .collect();
+        v.sort_by_key(|e| std::cmp::Reverse(e.1));
+        v
+    }
 }
 
 impl TrackRunSetup {
@@ -534,6 +559,7 @@ impl TrackRunSetup {
             wall_time_s: wall,
             profile: solver.profile().clone(),
             unknown_names: dae.unknown_names(),
+            root_names: dae.root_names(),
         })
     }
 }

@@ -4,11 +4,13 @@
 //! LU of dF/dy + c_j dF/dy'.
 //!
 //! One file per concept: `step.rs` (coefficients, predictor, Newton, error test, step and order
-//! selection, failure recovery), `interpolate.rs` (dense output), `roots.rs` (event location),
+//! selection, failure recovery), `interpolate.rs` (dense output), `roots.rs` (event location), `rebase.rs` (history kept
+//! across a continuous mode switch),
 //! `initial.rs` (consistent initial conditions); this file holds the state and the public API.
 
 mod initial;
 mod interpolate;
+mod rebase;
 mod roots;
 mod step;
 
@@ -253,6 +255,7 @@ impl<D: Dae> Bdf<D> {
             ..SolverStats::default()
         };
         stats.current_order = 1;
+        stats.root_firings = vec![0; n_roots];
         Ok(Self {
             ws,
             opts: options,
@@ -746,6 +749,9 @@ impl<D: Dae> Bdf<D> {
     fn process_event_untimed(&mut self, t: f64, t_out: f64) -> Result<EventAction, SolverError> {
         self.stats.events += 1;
         self.last_fired.copy_from_slice(self.roots.fired());
+        for (count, &f) in self.stats.root_firings.iter_mut().zip(&self.last_fired) {
+            *count += u64::from(f != 0);
+        }
         // y_ret / yp_ret hold the interpolated state at t (set by the driver)
         self.tempv.copy_from_slice(&self.y_ret);
         self.delta.copy_from_slice(&self.yp_ret);
@@ -766,7 +772,14 @@ impl<D: Dae> Bdf<D> {
         match action {
             EventAction::Stop => {}
             EventAction::Continue if !changed => {}
-            EventAction::Continue | EventAction::Restart | EventAction::RestartConsistent => {
+            EventAction::ContinueSwitched if !changed && self.kused > 0 && self.hused > 0.0 => {
+                self.rebase_history(t)?;
+                self.stats.continuous_switches += 1;
+            }
+            EventAction::Continue
+            | EventAction::ContinueSwitched
+            | EventAction::Restart
+            | EventAction::RestartConsistent => {
                 let cap = self.hused;
                 self.tempv.copy_from_slice(&self.y_ret);
                 self.delta.copy_from_slice(&self.yp_ret);
@@ -790,8 +803,17 @@ impl<D: Dae> Bdf<D> {
                     };
                     match self.calc_ic(InitialCondition::AlgebraicAndDerivatives, t_next) {
                         Ok(()) => {}
-                        // index-2 structure (singular algebraic block): restart as given
-                        Err(SolverError::InitialConditions { .. }) => {}
+                        // index-2 structure (singular algebraic block): restart from the
+                        // values as given, counted in `SolverStats::event_ic_failures`, or
+                        // fail if the options say so
+                        Err(e @ SolverError::InitialConditions { .. }) => {
+                            self.stats.event_ic_failures += 1;
+                            if self.opts.fail_on_event_ic_failure {
+                                return Err(e);
+                            }
+                            // (calc_ic works on copies: the history still holds the
+                            // handler's values)
+                        }
                         Err(e) => return Err(e),
                     }
                 }

@@ -102,6 +102,19 @@ pub trait Secondary: Send + Sync {
     /// Root functions.
     fn roots(&self, _y: &[f64], _ports: &PortState<'_>, _ws: &mut Self::Workspace, _g: &mut [f64]) {
     }
+    /// What each root function is (length [`Secondary::num_roots`]).
+    fn root_names(&self) -> Vec<String> {
+        (0..self.num_roots())
+            .map(|k| format!("secondary.g[{k}]"))
+            .collect()
+    }
+    /// Whether every mode switch of [`Secondary::handle_roots`] leaves the residual
+    /// continuous at the root (the switched term vanishes there), so that the integrator may
+    /// keep its history across the event (`EventAction::ContinueSwitched`). Default `false`:
+    /// a switch restarts the integrator.
+    fn switches_are_continuous(&self) -> bool {
+        false
+    }
     /// Applies fired roots; returns whether a mode changed.
     fn handle_roots(&self, _fired: &[i8], _ws: &mut Self::Workspace) -> bool {
         false

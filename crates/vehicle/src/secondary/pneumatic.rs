@@ -362,6 +362,22 @@ impl Secondary for PneumaticSecondary {
         self.fill_inputs(ports, &mut ws.inputs);
         self.circuit.roots(y, &ws.inputs, &mut ws.circuit, g);
     }
+    fn root_names(&self) -> Vec<String> {
+        self.circuit
+            .root_info()
+            .into_iter()
+            .map(|r| format!("{} ({})", r.element, r.description))
+            .collect()
+    }
+    /// Every switching zone of the circuit opens a valve at the edge of its characteristic:
+    /// the edge is the last zero of the table (dead band of a levelling valve, engage point of
+    /// a safety valve, set point of a differential valve, cracking pressure of a check valve;
+    /// thesis §2.4, Fig. 2.22), so the flow of the switched element is zero at the root and
+    /// the mass and energy rows are continuous across the switch (C0; their slope in the
+    /// lever or Δp jumps).
+    fn switches_are_continuous(&self) -> bool {
+        true
+    }
     fn handle_roots(&self, fired: &[i8], ws: &mut PneumaticWorkspace) -> bool {
         self.circuit.handle_roots(fired, &mut ws.circuit)
     }
