@@ -70,10 +70,16 @@ impl HertzShape {
             let (mut x0, mut x1) = ((1e-5f64).ln(), 0.0);
             for _ in 0..80 {
                 let xm = 0.5 * (x0 + x1);
+                let before = (x0, x1);
                 if curvature_ratio(xm.exp()) > ratio {
                     x0 = xm;
                 } else {
                     x1 = xm;
+                }
+                // the bracket is one ulp wide and the update changed nothing: every further
+                // iteration would repeat it (stopping here gives the same bits as 80)
+                if (x0, x1) == before {
+                    break;
                 }
             }
             (0.5 * (x0 + x1)).exp()

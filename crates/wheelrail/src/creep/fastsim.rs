@@ -93,6 +93,17 @@ impl Fastsim {
 
     /// Forces on the wheel. Does not allocate.
     pub fn forces(&self, i: &CreepInput) -> CreepForces {
+        // the per-strip lanes live on the stack, sized for the grid: a 10-strip grid zeroes
+        // 10 × 16 values per call instead of 10 × 200 (same arithmetic, same result)
+        match self.ny {
+            0..=16 => self.forces_in::<16>(i),
+            17..=64 => self.forces_in::<64>(i),
+            _ => self.forces_in::<200>(i),
+        }
+    }
+
+    /// [`Fastsim::forces`] with lanes of length `MAX` ≥ `ny`.
+    fn forces_in<const MAX: usize>(&self, i: &CreepInput) -> CreepForces {
         let (a, b) = (i.a_m, i.b_m);
         let g = i.shear_modulus_pa;
         let k = &i.kalker;
@@ -108,7 +119,6 @@ impl Fastsim {
         // all strips march from their leading edge together: independent lanes (one per strip)
         // that the compiler can pipeline and vectorise; the slip test is branch-free
         // (scale = √min(1, (μp_n)²/|p|²))
-        const MAX: usize = 200;
         let ny = self.ny;
         let nx = self.nx;
         let mut dx = [0.0; MAX];
