@@ -34,6 +34,24 @@ const WARM_UP: ParameterSpec = ParameterSpec::number(
 )
 .with_default(ParamDefault::Number(5.0));
 
+/// The irregularity spectrum, replacing the track file's (the thesis does not state its
+/// spectrum; the default track uses ORE B176 low).
+const SPECTRUM: ParameterSpec = ParameterSpec::choice(
+    "spectrum",
+    "track irregularity spectrum replacing the track file's: ORE B176 low or high level, FRA class 1 (worst) to 6 (best) (../shared/reference/standards.md §3.1–3.2)",
+    &[
+        "ore_b176_low",
+        "ore_b176_high",
+        "fra_1",
+        "fra_2",
+        "fra_3",
+        "fra_4",
+        "fra_5",
+        "fra_6",
+    ],
+)
+.with_default(ParamDefault::Optional);
+
 /// The floor sensors of the reference car and the names of their summary entries.
 const POINTS: [(&str, &str); 3] = [
     ("floor_centre", "centre"),
@@ -41,7 +59,8 @@ const POINTS: [(&str, &str); 3] = [
     ("floor_rear", "rear"),
 ];
 
-/// The track with the irregularity seed replaced by `seed` (if given).
+/// The track with the irregularity seed and spectrum replaced by `seed` and `spectrum` (if
+/// given).
 fn seeded_track(run: &ResolvedRun) -> Result<Arc<Track>, RunError> {
     let bad = |m: String| RunError::Input(crate::InputError::invalid(None, "track", m));
     let (text, origin) = match run.file("track") {
@@ -55,21 +74,28 @@ fn seeded_track(run: &ResolvedRun) -> Result<Arc<Track>, RunError> {
             "built-in comfort track".into(),
         ),
     };
-    let Some(seed) = run.optional_number("seed") else {
+    let seed = run.optional_number("seed");
+    let spectrum = run.text("spectrum").ok();
+    if seed.is_none() && spectrum.is_none() {
         return Track::from_toml_str(&text)
             .map(Arc::new)
             .map_err(|e| bad(format!("{origin}: {e}")));
-    };
+    }
     let mut table: toml::Table = text.parse().map_err(|e| bad(format!("{origin}: {e}")))?;
     let irr = table
         .get_mut("irregularities")
         .and_then(|v| v.as_table_mut())
         .ok_or_else(|| {
             bad(format!(
-                "{origin}: `seed` given but the track has no [irregularities]"
+                "{origin}: `seed` or `spectrum` given but the track has no [irregularities]"
             ))
         })?;
-    irr.insert("seed".into(), toml::Value::Integer(seed as i64));
+    if let Some(seed) = seed {
+        irr.insert("seed".into(), toml::Value::Integer(seed as i64));
+    }
+    if let Some(spectrum) = spectrum {
+        irr.insert("spectrum".into(), toml::Value::String(spectrum.into()));
+    }
     Track::from_toml_str(&table.to_string())
         .map(Arc::new)
         .map_err(|e| bad(format!("{origin}: {e}")))
@@ -94,6 +120,7 @@ impl ScenarioRunner for Comfort {
             known::LOG_INTERVAL_S.with_default(ParamDefault::Number(0.005)),
             known::RTOL.with_default(ParamDefault::Number(1e-4)),
             known::SEED.with_default(ParamDefault::Optional),
+            SPECTRUM,
             known::TRACK.with_default(ParamDefault::Optional),
             FRICTION,
         ]

@@ -184,3 +184,26 @@ fn fade_in_starts_from_a_perfect_track() {
     let (v, _, _) = irr.component(Component::Vertical, 199.9999);
     assert!(v.abs() < 1e-9);
 }
+
+#[test]
+fn a_user_psd_equal_to_the_spectrum_gives_the_same_track() {
+    let p = IrregularityParams::new(Spectrum::OreB176Low, 1.0, 120.0, 77);
+    let a = Irregularity::generate(&p, 300.0).unwrap();
+    let spectrum = p.spectrum;
+    let same = |c, w| spectrum.psd(c, w).unwrap();
+    let b = Irregularity::generate_with_psd(&p, 300.0, &same).unwrap();
+    for c in [Component::Vertical, Component::CrossLevel] {
+        assert_eq!(a.samples(c).unwrap(), b.samples(c).unwrap());
+    }
+    // a quarter of the PSD halves every amplitude
+    let quarter = |c, w| 0.25 * spectrum.psd(c, w).unwrap();
+    let q = Irregularity::generate_with_psd(&p, 300.0, &quarter).unwrap();
+    for (x, y) in a
+        .samples(Component::Vertical)
+        .unwrap()
+        .iter()
+        .zip(q.samples(Component::Vertical).unwrap())
+    {
+        assert!((0.5 * x - y).abs() < 1e-15);
+    }
+}

@@ -8,8 +8,11 @@
 //! cargo run --release -p pneumetro-vehicle --example comfort_bands -- \
 //!     [vehicle=vehicles/metro_reference.toml] [speed=20] [duration=100] \
 //!     [spectrum=ore_b176_low] [lambda_min=1] [lambda_max=120] [components=vertical,cross_level] \
-//!     [scale=1] [seed=N] [irr.FIELD=TOML_VALUE …]
+//!     [scale=1] [seed=N] [irr.FIELD=TOML_VALUE …] [shape=cycles]
 //! ```
+//! `shape=cycles` evaluates the spectrum formula with the spatial frequency in cycles/m and
+//! reads it as a density per cycle/m (a unit mix-up that moves every knee of the spectrum
+//! 2π towards shorter wavelengths), to see what such a track would do to the car.
 //! Paths are relative to the repository root. The track is `tracks/thesis_comfort_ore_low.toml`
 //! with the given fields replaced.
 
@@ -17,8 +20,10 @@ use pneumetro_comfort::Weighting;
 use pneumetro_comfort::metrics::{EvaluationOptions, evaluate_axis};
 use pneumetro_comfort::spectrum::{WelchOptions, welch};
 use pneumetro_track::Track;
+use pneumetro_track::irregularity::Irregularity;
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::comfort_run::{ComfortRunScenario, run_comfort};
+use std::f64::consts::TAU;
 use std::path::Path;
 use std::sync::Arc;
 use std::time::Instant;
@@ -70,7 +75,17 @@ fn main() {
             .collect();
         irr.insert("components".into(), toml::Value::Array(list));
     }
-    let track = Arc::new(Track::from_toml_str(&table.to_string()).unwrap());
+    let mut track = Track::from_toml_str(&table.to_string()).unwrap();
+    if arg("shape").as_deref() == Some("cycles") {
+        // hypothesis test: the published formula evaluated with the spatial frequency in
+        // cycles/m and read as a density per cycle/m, S'(Ω) = S(Ω/2π)/2π (knees 2π shorter)
+        let irr = track.irregularity().unwrap();
+        let spectrum = irr.params().spectrum;
+        let psd = move |c, w: f64| spectrum.psd(c, w / TAU).unwrap_or(0.0) / TAU;
+        let irr = Irregularity::generate_with_psd(irr.params(), track.length_m(), &psd).unwrap();
+        track = track.with_irregularity(irr);
+    }
+    let track = Arc::new(track);
     let sc = ComfortRunScenario::thesis(track, speed, duration);
     let wall = Instant::now();
     let (series, _) = run_comfort(&spec, &sc).unwrap();

@@ -77,10 +77,12 @@ fn weighted_rms(speed: f64, duration_s: f64) -> [f64; 4] {
 fn weighted_floor_accelerations_are_of_the_thesis_order_and_grow_with_speed() {
     // Table 4.5 (reference car, 9 mm orifice, carbody centre): 0.0836 m/s² at 10 m/s,
     // 0.1587 m/s² at 20 m/s; Table 4.8 (all morphologies): 0.076 … 0.31 m/s². The thesis does
-    // not state its track spectrum; ORE B176 low, the smoothest ORE level, gives values about
-    // 3 times lower (ORE B176 high would give about 5.6 times more than low, above the
-    // thesis), so the check is the order of magnitude — within a factor 4 of Table 4.5 at the
-    // same speed — and the growth with speed of Table 4.5.
+    // not state its track spectrum; ORE B176 low, the smoothest ORE level, gives values 3.9
+    // (10 m/s) and 2.8 (20 m/s) times lower over 100 s (ORE B176 high gives 1.5 and 1.7 times
+    // the low level, FRA class 6 1.4 and 1.5 times, FRA 5 3.2 and 4.3 times: no level matches
+    // both speeds, `cargo run --release -p pneumetro-vehicle --example comfort_bands`), so the
+    // check is the order of magnitude — within a factor 4 of Table 4.5 at the same speed — and
+    // the growth with speed of Table 4.5.
     let slow = weighted_rms(10.0, 20.0);
     let fast = weighted_rms(20.0, 20.0);
     for (v, aw, table) in [(10.0, slow, 0.0836), (20.0, fast, 0.1587)] {

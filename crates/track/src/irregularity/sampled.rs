@@ -87,17 +87,30 @@ impl IrregularityParams {
     /// switching one component on or off leaves the others unchanged).
     pub fn synthesis(&self, c: Component, length_m: f64) -> Result<SumOfCosines, TrackError> {
         self.validate(length_m)?;
+        // validate once that the spectrum has the component
+        self.spectrum.psd(c, TAU / self.wavelength_max_m)?;
+        let spectrum = self.spectrum;
+        self.synthesis_of(c, length_m, &|w| spectrum.psd(c, w).unwrap_or(0.0))
+    }
+
+    /// The sum of cosines of one component for a user-given one-sided PSD `psd(Ω)`
+    /// (m²/(rad/m), Ω in rad/m) in place of [`IrregularityParams::spectrum`]; band, harmonic
+    /// count, random stream and amplitude factor as [`IrregularityParams::synthesis`].
+    pub fn synthesis_of(
+        &self,
+        c: Component,
+        length_m: f64,
+        psd: &dyn Fn(f64) -> f64,
+    ) -> Result<SumOfCosines, TrackError> {
+        self.validate(length_m)?;
         let omega_min = TAU / self.wavelength_max_m;
         let omega_max = TAU / self.wavelength_min_m;
         let n = self.harmonic_count(length_m);
         let stream = (c.index() as u64 + 1).wrapping_mul(0xD1B5_4A32_D192_ED03);
         let mut rng = SplitMix64::new(self.seed ^ stream);
         let scale2 = self.amplitude_scale * self.amplitude_scale;
-        // validate once that the spectrum has the component
-        self.spectrum.psd(c, omega_min)?;
-        let spectrum = self.spectrum;
         Ok(SumOfCosines::new(
-            |w| scale2 * spectrum.psd(c, w).unwrap_or(0.0),
+            |w| scale2 * psd(w).max(0.0),
             omega_min,
             omega_max,
             n,
@@ -214,6 +227,25 @@ pub struct Irregularity {
 impl Irregularity {
     /// Synthesises every requested component over [0, `length_m`].
     pub fn generate(params: &IrregularityParams, length_m: f64) -> Result<Self, TrackError> {
+        Self::generate_with(params, length_m, None)
+    }
+
+    /// As [`Irregularity::generate`] with a user-given one-sided PSD `psd(component, Ω)`
+    /// (m²/(rad/m), Ω in rad/m) in place of the published spectrum of `params` (which then
+    /// only names the components).
+    pub fn generate_with_psd(
+        params: &IrregularityParams,
+        length_m: f64,
+        psd: &dyn Fn(Component, f64) -> f64,
+    ) -> Result<Self, TrackError> {
+        Self::generate_with(params, length_m, Some(psd))
+    }
+
+    fn generate_with(
+        params: &IrregularityParams,
+        length_m: f64,
+        psd: Option<&dyn Fn(Component, f64) -> f64>,
+    ) -> Result<Self, TrackError> {
         params.validate(length_m)?;
         let n_cells = (length_m / params.step()).ceil().max(1.0) as usize;
         let step_m = length_m / n_cells as f64;
@@ -222,7 +254,10 @@ impl Irregularity {
             if !params.components.contains(c) {
                 continue;
             }
-            let sum = params.synthesis(c, length_m)?;
+            let sum = match psd {
+                Some(f) => params.synthesis_of(c, length_m, &|w| f(c, w))?,
+                None => params.synthesis(c, length_m)?,
+            };
             let mut value = vec![0.0; n_cells + 1];
             let mut slope = vec![0.0; n_cells + 1];
             sum.accumulate_grid(0.0, step_m, &mut value, &mut slope);
