@@ -12,10 +12,13 @@ use std::path::PathBuf;
 use std::sync::Arc;
 
 fn spec() -> VehicleSpec {
-    VehicleSpec::from_file(&PathBuf::from(concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../vehicles/metro_reference.toml"
-    )))
+    vehicle("metro_reference.toml")
+}
+
+fn vehicle(file: &str) -> VehicleSpec {
+    VehicleSpec::from_file(
+        &PathBuf::from(concat!(env!("CARGO_MANIFEST_DIR"), "/../../vehicles")).join(file),
+    )
     .unwrap()
 }
 
@@ -173,4 +176,123 @@ fn in_the_steady_arc_every_body_keeps_its_yaw_relative_to_its_track_frame() {
         // wheelbase (tens of mrad), nowhere near the 0.1 rad of a car left behind
         assert!(b.abs() < 0.03, "{n}: {b} rad");
     }
+}
+
+/// Left–right tank pressure difference of the rear (four-point) bogie at the end of the short
+/// arc with valves, Pa, and the largest rear differential-valve flow of the run, kg/s.
+fn rear_bogie_pressure_difference(file: &str, h: f64) -> (f64, f64) {
+    use pneumetro_vehicle::curve::CurveSetup;
+    let mut sc = CurveScenario::thesis(short_curve());
+    sc.run.heat_transfer_w_per_k = Some(h);
+    sc.run.t_end_s = 17.5;
+    let setup = CurveSetup::new(&vehicle(file), &sc).unwrap();
+    let ch = |n: &str| {
+        setup
+            .run
+            .channel(n)
+            .unwrap_or_else(|| panic!("no channel {n}"))
+    };
+    let (left, right) = (
+        ch("tank_rear_left.pressure_pa"),
+        ch("tank_rear_right.pressure_pa"),
+    );
+    // the differential valve passes air either way: one element per direction
+    let flows = [
+        ch("differential_valve_rear.a_to_b.mass_flow_kg_per_s"),
+        ch("differential_valve_rear.b_to_a.mass_flow_kg_per_s"),
+    ];
+    let arc_end = setup.timing.arc_end_s;
+    let (mut dp, mut flow_max) = (f64::NAN, 0.0_f64);
+    setup
+        .run
+        .run(&mut |t, row| {
+            if t <= arc_end + 1e-9 {
+                dp = row[right] - row[left];
+            }
+            for &f in &flows {
+                flow_max = flow_max.max(row[f].abs());
+            }
+            Ok(())
+        })
+        .unwrap();
+    println!(
+        "{file}, h_eq {h:.0e} W/K: rear bogie right − left tank pressure {dp:.0} Pa at the arc end, differential valve flow max {flow_max:.2e} kg/s"
+    );
+    (dp, flow_max)
+}
+
+#[test]
+fn the_three_point_bogie_with_two_valves_doubles_the_pressure_difference_below_the_differential_valve_set()
+ {
+    // Thesis §4.4.3 (curve with valves): on the three-point car "the pressure difference will
+    // also be more important" on the bogie with two levelling valves, which then compensates
+    // for the whole roll moment alone (§1.3.2, §4.4.1), and this "can cause some problems when
+    // considering a full carbody because the pressure differential valve can be engaged": in
+    // the empty car of the curve runs (Table 4.1) the 2.25 bar differential valve (Table 4.2)
+    // stays closed. A car sized to the air of Table 4.3 (about +70 kPa in each outer bellows
+    // of the four-point car; bellows at ±0.8 m and the centre of mass 2.6 m above rail, see
+    // README "Curve air against Table 4.3") reaches 245 kPa on this bogie and opens it empty.
+    let h = 1e4; // the largest air use of Table 4.3
+    let (four_point, _) = rear_bogie_pressure_difference("metro_reference.toml", h);
+    let (three_point, flow) = rear_bogie_pressure_difference("metro_three_point_front.toml", h);
+    // outer (right, the curve turns left) bellows inflated, inner deflated
+    assert!(four_point > 2.0e4, "four-point: {four_point} Pa");
+    assert!(
+        three_point > 1.6 * four_point && three_point < 2.4 * four_point,
+        "three-point {three_point} Pa vs four-point {four_point} Pa: expected about twice"
+    );
+    // set pressure of the differential valve, Table 4.2
+    assert!(three_point < 2.25e5, "{three_point} Pa");
+    assert!(flow < 1e-6, "differential valve opened: {flow} kg/s");
+}
+
+/// Largest |z| of any air spring over a short-arc run without valves, m, and the largest roll.
+fn largest_stroke_without_valves(file: &str, h: f64) -> (f64, f64) {
+    use pneumetro_vehicle::curve::CurveSetup;
+    let mut sc = CurveScenario::thesis(short_curve());
+    sc.run.valves = false;
+    sc.run.heat_transfer_w_per_k = Some(h);
+    sc.run.t_end_s = 17.5;
+    let setup = CurveSetup::new(&vehicle(file), &sc).unwrap();
+    let strokes: Vec<usize> = ["front_left", "front_right", "rear_left", "rear_right"]
+        .iter()
+        .map(|n| setup.run.channel(&format!("{n}.z_m")).unwrap())
+        .collect();
+    let roll = setup.run.channel("carbody.roll_rad").unwrap();
+    let (mut z_max, mut roll_max) = (0.0_f64, 0.0_f64);
+    setup
+        .run
+        .run(&mut |_, row| {
+            for &i in &strokes {
+                z_max = z_max.max(row[i].abs());
+            }
+            roll_max = roll_max.max(row[roll].abs());
+            Ok(())
+        })
+        .unwrap();
+    println!(
+        "{file}, no valves, h_eq {h:.0e} W/K: largest stroke {z_max:.4} m, largest roll {roll_max:.5} rad"
+    );
+    (z_max, roll_max)
+}
+
+#[test]
+fn without_valves_only_the_three_point_car_reaches_the_bumpstop_clearance() {
+    // Thesis §4.4.2 (Fig. 4.23, valves disconnected): "the roll angle for the three-point
+    // morphology is larger since only the bogie equipped with two levelling valves compensates
+    // for the lateral acceleration. In the present case, the bump stops are not taken into
+    // account. Otherwise, the roll angle would have been more limited": the three-point car's
+    // strokes reach the ±20 mm bumpstop clearance (§4.1.2), the four-point car's, of which
+    // nothing of the kind is said, stay inside it. (A car sized to the air of Table 4.3 goes
+    // beyond 20 mm on the four-point circuit, see README "Curve air against Table 4.3".)
+    let h = 1e4; // near-isothermal: the softest volume stiffness, the largest strokes
+    let (z4, roll4) = largest_stroke_without_valves("metro_reference.toml", h);
+    let (z3, roll3) = largest_stroke_without_valves("metro_three_point_front.toml", h);
+    assert!(
+        roll3 > 1.2 * roll4,
+        "roll three-point {roll3} vs four-point {roll4}"
+    );
+    assert!(z4 < 0.020 && z4 > 0.010, "four-point stroke {z4} m");
+    // our bumpstops are fitted (2 MN/m, smooth over 1 mm): the stroke stops at the clearance
+    assert!(z3 > 0.019, "three-point stroke {z3} m");
 }
