@@ -14,6 +14,22 @@
 //! 2-core CI machine, shared): dqq all valves 3.6×, no valves 15×; leak 2–5×; loading 60–130×;
 //! curve 27–37×; comfort 20 m/s 7–10×.
 //!
+//! Standing car (dqq, leak; `DqqScenario`): at rtol 1e-5 the local error test was spent on the
+//! wheelset pitch and longitudinal velocities and the bogie velocities, all near zero at rest,
+//! so their absolute tolerance of 1e-8 m/s alone set 4–7 ms steps for the whole run. With the
+//! running car's mechanical tolerances (1e-6 m, m/s; 1e-4 m/s on the wheelset velocities;
+//! 1e-3 N on the multipliers), the Jacobian kept across the valve events and the valve
+//! switches keeping the BDF history (`EventAction::ContinueSwitched`), measured on the same
+//! shared machine, before (commit 1375557) → after: dqq all valves 27.5× → 54.3× (15 709 →
+//! 5824 steps, 505 → 312 Jacobians, 126 → 72 error-test failures), ΔQ/Q max 0.4219 both; no
+//! valves 59.7× → 195× (8569 → 1662 steps), ΔQ/Q max 0.1581 → 0.1580; leak 450× → 682×
+//! (3143 → 2056 steps), unloading 0.0126 both. The standing car stays at rtol 1e-5: at 1e-4
+//! the step count falls by 10 % only (the absolute tolerances of the velocities set it) and
+//! Newton fails on the √Δp branch of the bellows–tank orifice unless its regularisation is
+//! widened to ≥ 40 Pa, four times the 9 mm orifice's fully turbulent pressure drop (10 Pa at
+//! Re 4000), which has no physical basis. `--example dqq_solver_study` runs one case with a
+//! chosen rtol, regularisation and tolerance and prints the wall-time split.
+//!
 //! Running car (curve, comfort): each run also prints the wall-time split (residual,
 //! Jacobian, LU factor and solve, events with their re-initialisation) and the unknowns with
 //! the largest share of the local error. Before the wheelset-velocity tolerance and the
