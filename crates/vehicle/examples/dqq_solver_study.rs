@@ -3,13 +3,12 @@
 //! real-time factor, ΔQ/Q max, the air balance and the solver counters.
 //!
 //! `cargo run --release -p pneumetro-vehicle --example dqq_solver_study -- VEHICLE.toml VALVES RTOL [DP_SMALL_PA|-] [T_END_S] [ATOL_MECHANICS]`
-//! with VALVES one of `all`, `no_safety`, `none`; DP_SMALL_PA overrides the circuit's
-//! `options.dp_small_pa` (`-` or absent: the circuit's value), ATOL_MECHANICS the absolute
+//! with VALVES one of `all`, `no_safety`, `none`; DP_SMALL_PA sets the circuit's
+//! `options.dp_small_pa` for the run (`-` or absent: the scenario's default), ATOL_MECHANICS the absolute
 //! tolerance of the mechanical coordinates and velocities (default: the scenario's).
 
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::dqq::{CircuitEdits, DqqScenario, DqqSetup};
-use pneumetro_vehicle::spec::PneumaticEntry;
 use std::path::PathBuf;
 
 fn main() {
@@ -20,32 +19,10 @@ fn main() {
     let dp_small: Option<f64> = args.next().and_then(|s| s.parse().ok());
     let t_end: f64 = args.next().and_then(|s| s.parse().ok()).unwrap_or(60.0);
     let atol_mechanics: Option<f64> = args.next().and_then(|s| s.parse().ok());
-    let mut spec = VehicleSpec::from_file(&vehicle).unwrap_or_else(|e| {
+    let spec = VehicleSpec::from_file(&vehicle).unwrap_or_else(|e| {
         eprintln!("{e}");
         std::process::exit(2)
     });
-    if let Some(dp) = dp_small {
-        let entry = spec.pneumatic.clone().expect("a pneumatic vehicle");
-        let mut table = match (entry.circuit_file, entry.circuit) {
-            (Some(f), None) => pneumetro_vehicle::spec::read_with_extends(&spec.folder.join(f))
-                .unwrap_or_else(|e| {
-                    eprintln!("{e}");
-                    std::process::exit(2)
-                }),
-            (_, Some(t)) => t,
-            _ => panic!("no circuit"),
-        };
-        let opts = table
-            .entry("options")
-            .or_insert_with(|| toml::Value::Table(toml::Table::new()));
-        if let toml::Value::Table(o) = opts {
-            o.insert("dp_small_pa".into(), dp.into());
-        }
-        spec.pneumatic = Some(PneumaticEntry {
-            circuit_file: None,
-            circuit: Some(table),
-        });
-    }
     let circuit = match valves.as_str() {
         "none" => CircuitEdits::no_valves(),
         "no_safety" => CircuitEdits {
@@ -62,6 +39,7 @@ fn main() {
     };
     let sc = DqqScenario {
         atol_mechanics: atol_mechanics.unwrap_or(sc.atol_mechanics),
+        orifice_dp_small_pa: dp_small.or(sc.orifice_dp_small_pa),
         ..sc
     };
     let setup = DqqSetup::new(&spec, &sc).unwrap_or_else(|e| {

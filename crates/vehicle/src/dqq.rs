@@ -159,6 +159,51 @@ impl CircuitEdits {
     }
 }
 
+/// The vehicle `spec` with `options.<key> = value` set in its circuit (the circuit becomes
+/// an inline table).
+fn with_circuit_option(
+    spec: &VehicleSpec,
+    key: &str,
+    value: toml::Value,
+) -> Result<VehicleSpec, VehicleError> {
+    let file = spec.file.as_str();
+    let entry = spec.pneumatic.as_ref().ok_or_else(|| {
+        VehicleError::invalid(file, "pneumatic", "the vehicle has no [pneumatic] section")
+    })?;
+    let mut table = match (&entry.circuit_file, &entry.circuit) {
+        (Some(f), None) => crate::spec::read_with_extends(&spec.folder.join(f))?,
+        (None, Some(t)) => t.clone(),
+        _ => {
+            return Err(VehicleError::invalid(
+                file,
+                "pneumatic",
+                "give exactly one of circuit_file and circuit",
+            ));
+        }
+    };
+    match table
+        .entry("options")
+        .or_insert_with(|| toml::Value::Table(toml::Table::new()))
+    {
+        toml::Value::Table(o) => {
+            o.insert(key.into(), value);
+        }
+        _ => {
+            return Err(VehicleError::invalid(
+                file,
+                "pneumatic circuit, field options",
+                "must be a table",
+            ));
+        }
+    }
+    let mut out = spec.clone();
+    out.pneumatic = Some(PneumaticEntry {
+        circuit_file: None,
+        circuit: Some(table),
+    });
+    Ok(out)
+}
+
 /// Parameters of the ΔQ/Q test (SI).
 #[derive(Clone, Debug, PartialEq)]
 pub struct DqqScenario {
@@ -205,6 +250,16 @@ pub struct DqqScenario {
     /// Absolute tolerance of the contact multipliers, N (default 1e-3; the wheel loads are
     /// about 40 kN, so their relative tolerance governs).
     pub atol_multipliers_n: f64,
+    /// Regularisation width of the √Δp laws of the circuit for this run, Pa (the circuit's
+    /// `options.dp_small_pa`; None keeps the circuit file's value, 10 Pa by default). Default
+    /// 40 Pa: with 10 Pa (the 9 mm orifice's pressure drop at Re 4000) Newton's iteration on
+    /// the square-root branch of the bellows–tank orifices fails about once per second of the
+    /// twist test and every failure costs a model Jacobian (all valves, 60 s: 52 convergence
+    /// failures, 312 Jacobians, 60×); with 40 Pa: 9 failures, 130 Jacobians, 121×, ΔQ/Q max
+    /// 0.4219 → 0.4217, no valves 0.1581 both. 40 Pa is a numerical choice, four times the
+    /// physical transition: it lowers the flow only below Δp ≈ 40 Pa (0.5 g/s through the
+    /// orifice), where the standing car's bellows and tank are in quasi-static balance.
+    pub orifice_dp_small_pa: Option<f64>,
 }
 
 impl Default for DqqScenario {
@@ -223,6 +278,7 @@ impl Default for DqqScenario {
             atol_mechanics: 1e-6,
             wheelset_rate_atol_factor: 100.0,
             atol_multipliers_n: 1e-3,
+            orifice_dp_small_pa: Some(40.0),
         }
     }
 }
@@ -241,6 +297,11 @@ impl DqqScenario {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("{n} = {v} must be finite and > 0"));
             }
+        }
+        if let Some(v) = self.orifice_dp_small_pa
+            && !(v.is_finite() && v > 0.0)
+        {
+            return Err(format!("orifice_dp_small_pa = {v} must be finite and > 0"));
         }
         if !(self.rig_start_s.is_finite()
             && self.rig_start_s >= 0.0
@@ -382,7 +443,10 @@ pub fn dqq_dae(
     sc: &DqqScenario,
 ) -> Result<(VehicleDae<PneumaticSecondary>, Arc<Track>), DqqError> {
     sc.check().map_err(DqqError::Parameter)?;
-    let spec = sc.circuit.apply(spec)?;
+    let mut spec = sc.circuit.apply(spec)?;
+    if let Some(dp) = sc.orifice_dp_small_pa {
+        spec = with_circuit_option(&spec, "dp_small_pa", dp.into())?;
+    }
     let radius = spec
         .wheelsets
         .first()
