@@ -23,12 +23,16 @@
 //! shared machine, before (commit 1375557) → after: dqq all valves 27.5× → 54.3× (15 709 →
 //! 5824 steps, 505 → 312 Jacobians, 126 → 72 error-test failures), ΔQ/Q max 0.4219 both; no
 //! valves 59.7× → 195× (8569 → 1662 steps), ΔQ/Q max 0.1581 → 0.1580; leak 450× → 682×
-//! (3143 → 2056 steps), unloading 0.0126 both. The standing car stays at rtol 1e-5: at 1e-4
-//! the step count falls by 10 % only (the absolute tolerances of the velocities set it) and
-//! Newton fails on the √Δp branch of the bellows–tank orifice unless its regularisation is
-//! widened to ≥ 40 Pa, four times the 9 mm orifice's fully turbulent pressure drop (10 Pa at
-//! Re 4000), which has no physical basis. `--example dqq_solver_study` runs one case with a
-//! chosen rtol, regularisation and tolerance and prints the wall-time split.
+//! (3143 → 2056 steps), unloading 0.0126 both. Then the √Δp laws regularised below 40 Pa
+//! instead of 10 Pa for the standing car (`DqqScenario::orifice_dp_small_pa`; 10 Pa is the
+//! 9 mm orifice's pressure drop at Re 4000, 40 Pa a numerical choice): Newton failures on the
+//! square-root branch of the bellows–tank orifices 52 → 9, Jacobians 312 → 130; dqq all
+//! valves 121× (ΔQ/Q max 0.4217), no valves 281× (0.1581), leak 2036× (unloading 0.0126),
+//! same machine a few minutes later. The standing car stays at rtol 1e-5: at 1e-4 the step
+//! count falls by 10–20 % only (the absolute tolerances of the velocities set it) and Newton
+//! fails on the √Δp branch unless the regularisation is ≥ 100 Pa (all valves at 1e-4:
+//! 10 Pa 4.5×, 3360 convergence failures; 100 Pa 87×). `--example dqq_solver_study` runs one
+//! case with a chosen rtol, regularisation and tolerance and prints the wall-time split.
 //!
 //! Running car (curve, comfort): each run also prints the wall-time split (residual,
 //! Jacobian, LU factor and solve, events with their re-initialisation) and the unknowns with
@@ -116,7 +120,7 @@ fn main() {
     if want("dqq") {
         for (label, circuit, reference) in [
             ("dqq all valves", CircuitEdits::default(), 0.422),
-            ("dqq no valves", CircuitEdits::no_valves(), 0.152),
+            ("dqq no valves", CircuitEdits::no_valves(), 0.158),
         ] {
             let sc = DqqScenario {
                 circuit,
