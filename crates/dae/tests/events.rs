@@ -172,3 +172,46 @@ fn reinit_after_a_known_jump() {
     assert_eq!(st.restarts, 1);
     assert!(st.steps > steps_before);
 }
+
+/// Outputs on a fine grid leave the located events alone: the root search covers each step
+/// once and a root beyond an output time is returned by the call that reaches it. Same
+/// impact times as with a single far output (to 1e-9 s, the located roots' precision is
+/// 1e-8 s above), and no root evaluation per output.
+#[test]
+fn dense_outputs_do_not_move_events() {
+    let model = BouncingBall::new(0.8);
+    let run = |dt: Option<f64>| {
+        let mut opts = SolverOptions::with_tolerances(1e-10, Tolerance::Scalar(1e-10));
+        opts.return_on_events = true;
+        let mut s = Bdf::new(&model, opts).unwrap();
+        s.init(0.0, &[10.0, 0.0], &[0.0, -9.81]).unwrap();
+        s.set_root_directions(&[-1]).unwrap();
+        let mut impacts = Vec::new();
+        let mut outputs = 0usize;
+        let mut t_next = dt.unwrap_or(20.0);
+        while impacts.len() < 4 {
+            match s.solve_to(t_next).unwrap() {
+                SolveOutcome::Event { t, .. } => impacts.push(t),
+                SolveOutcome::Reached { t } => {
+                    assert!(t <= 20.0);
+                    outputs += 1;
+                    t_next += dt.unwrap();
+                }
+                other => panic!("unexpected {other:?}"),
+            }
+            // outputs come in order and never pass an event
+            if let Some(&last) = impacts.last() {
+                assert!(s.t() >= last);
+            }
+        }
+        (impacts, outputs, s.stats())
+    };
+    let (far, _, st_far) = run(None);
+    let (dense, outputs, st_dense) = run(Some(0.01));
+    assert!(outputs > 500, "{outputs} outputs");
+    for (a, b) in far.iter().zip(&dense) {
+        assert!((a - b).abs() < 1e-9, "{a} vs {b}");
+    }
+    assert_eq!(st_far.steps, st_dense.steps);
+    assert_eq!(st_far.root_evals, st_dense.root_evals);
+}

@@ -19,6 +19,9 @@ pub(super) struct RootFinder {
     trout: f64,
     ttol: f64,
     irfnd: bool,
+    /// A root located in the last step beyond the output time that ended the search (see
+    /// `root_check_step`): returned when a later call reaches it.
+    pending: Option<f64>,
 }
 
 impl RootFinder {
@@ -35,6 +38,7 @@ impl RootFinder {
             trout: 0.0,
             ttol: 0.0,
             irfnd: false,
+            pending: None,
         }
     }
     pub(super) fn len(&self) -> usize {
@@ -46,8 +50,26 @@ impl RootFinder {
     pub(super) fn found_last(&self) -> bool {
         self.irfnd
     }
+    /// Takes the pending root if `tout` reaches it (direction of `h`), or any pending root
+    /// when `always`.
+    pub(super) fn take_pending(&mut self, tout: f64, h: f64, always: bool) -> Option<f64> {
+        let t = self.pending?;
+        if always || (tout - t) * h >= 0.0 {
+            self.pending = None;
+            return Some(t);
+        }
+        None
+    }
+    pub(super) fn has_pending(&self) -> bool {
+        self.pending.is_some()
+    }
+    /// Whether the search has already covered the step up to `tn`.
+    pub(super) fn searched_to(&self, tn: f64) -> bool {
+        self.tlo == tn
+    }
     pub(super) fn clear_found(&mut self) {
         self.irfnd = false;
+        self.pending = None;
         self.gactive.fill(true);
         self.iroots.fill(0);
     }
@@ -180,18 +202,13 @@ impl<D: Dae> Bdf<D> {
         Ok(None)
     }
 
-    /// IDARcheck3: search (t_lo, t_hi] of the last step (t_hi = t_n or t_out) for a root.
+    /// IDARcheck3: search (t_lo, t_n] of the last step for a root. IDA stops the search at
+    /// t_out when the step passed it and searches the rest on the next call, which costs a
+    /// root evaluation per output time; here the whole step is searched at once and a root
+    /// beyond t_out is kept pending (returned by the call whose t_out reaches it), so dense
+    /// outputs cost no root evaluations.
     pub(super) fn root_check_step(&mut self, task: Task) -> Result<Option<f64>, SolverError> {
-        self.roots.thi = match task {
-            Task::OneStep(_) => self.tn,
-            Task::Normal(tout) => {
-                if (tout - self.tn) * self.hh >= 0.0 {
-                    self.tn
-                } else {
-                    tout
-                }
-            }
-        };
+        self.roots.thi = self.tn;
         let thi = self.roots.thi;
         let (mut y, mut yp) = (std::mem::take(&mut self.yy), std::mem::take(&mut self.yp));
         self.interpolate_unchecked(thi, &mut y, &mut yp);
@@ -213,7 +230,14 @@ impl<D: Dae> Bdf<D> {
             return Ok(None);
         }
         self.roots.irfnd = true;
-        Ok(Some(self.roots.trout))
+        let trout = self.roots.trout;
+        if let Task::Normal(tout) = task
+            && (trout - tout) * self.hh > 0.0
+        {
+            self.roots.pending = Some(trout);
+            return Ok(None);
+        }
+        Ok(Some(trout))
     }
 
     /// IDARootfind: Illinois-weighted secant on the function whose root comes first.

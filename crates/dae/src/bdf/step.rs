@@ -25,14 +25,21 @@ impl<D: Dae> Bdf<D> {
         if self.first_call {
             self.first_call_setup(tout)?;
         } else {
+            // a root of the last step beyond the previous t_out
+            if let Some(t) =
+                self.roots
+                    .take_pending(tout, self.hh, matches!(task, Task::OneStep(_)))
+            {
+                return self.root_return(t);
+            }
             // roots in the last step other than the one just returned
-            if self.roots.len() > 0 {
+            if self.roots.len() > 0 && !self.roots.has_pending() {
                 let irfndp = self.roots.found_last();
                 if let Some(t) = self.root_check_after_return()? {
                     return self.root_return(t);
                 }
                 let troundoff = 100.0 * UROUND * (self.tn.abs() + self.hh.abs());
-                if (self.tn - self.tretlast).abs() > troundoff {
+                if (self.tn - self.tretlast).abs() > troundoff && !self.roots.searched_to(self.tn) {
                     match self.root_check_step(task)? {
                         Some(t) => return self.root_return(t),
                         None => {
