@@ -28,14 +28,20 @@
 //! stroke excited by the track irregularities crosses the dead band. Every event restarted
 //! the integrator at order 1 and its consistent re-initialisation failed (730 of 730, then
 //! ignored). The flow of a valve is zero at its dead-band edge (the switch is C0), so the
-//! switches now keep the BDF history (`EventAction::ContinueSwitched`). Measured back to back
-//! with `-- baseline comfort curve loading` (`[restart]` = before; shared 2-core machine under
-//! the load of other builds, so the absolute factors are low): comfort 20 m/s 7.9× → 26.0×
-//! (13.35 → 4.04 s; 47 706 → 29 243 steps, 7498 → 281 LU, 845 → 83 Jacobians), a_w z
-//! centre/front/rear 0.0570/0.0966/0.0628 m/s² before and after; comfort 10 m/s 12.6× → 16.6×,
-//! a_w centre 0.0216 both, rear 0.0374 → 0.0375; curve (4 events) 54× → 39× within the noise
-//! of the machine (steps 4436 → 4450), roll 0.0140 rad and air 0.0181 kg both; loading
-//! 135× → 131× (81 events; steps 20 658 → 19 041), air 0.3147 kg both.
+//! switches now keep the BDF history (`EventAction::ContinueSwitched`); the root search also
+//! no longer evaluates the roots at every output time, and FASTSIM and the Hertz shape do
+//! less work for the same bits. Measured back to back with `-- baseline comfort curve
+//! loading` (`[restart]` = a restart at every valve switch as before; it has the other
+//! changes) on the shared 2-core machine under a load average of 5–6, so the absolute factors
+//! are low and vary by ±30 % between runs:
+//!
+//! - comfort 20 m/s: 14.7× → 33.6× (7.13 → 3.13 s; 47 600 → 29 112 steps, 7521 → 301 LU,
+//!   846 → 80 Jacobians); a_w z centre/front/rear 0.0570/0.0966/0.0628 m/s² in both, as main;
+//!   root evaluations 75 623 (main) → 54 719 → 36 397;
+//! - comfort 10 m/s: 12.3× → 18.1× (592 Jacobians after 166 Newton failures remain); a_w z
+//!   centre 0.0216 in both, rear 0.0374 → 0.0375;
+//! - curve (4 events): 66× → 69×, roll 0.0140 rad and air 0.0181 kg in both;
+//! - loading (81 events): 153× → 160×, air injected 0.3147 kg in both.
 //!
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
