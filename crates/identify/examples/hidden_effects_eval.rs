@@ -61,6 +61,27 @@ fn run_with(
         d.gain.heldout_error_ratio,
         d.wall_time_s
     );
+    if verbose {
+        let mut worst: Vec<_> = d.gain.per_test.iter().collect();
+        worst.sort_by(|a, b| {
+            (b.final_j / b.n as f64)
+                .partial_cmp(&(a.final_j / a.n as f64))
+                .unwrap()
+        });
+        for t in worst.iter().take(12) {
+            println!(
+                "  test {}: J {:.1} over {} (baseline {:.1})",
+                t.test, t.final_j, t.n, t.baseline_j
+            );
+        }
+        for a in &d.accepted {
+            println!(
+                "  accepted {} {:?} ci {:?}",
+                a.mechanism, a.parameters, a.ci95
+            );
+        }
+        println!("  truth {:?}", truth.effect_parameters);
+    }
     (d, truth)
 }
 
@@ -99,7 +120,9 @@ fn main() {
         let met = ok >= 19;
         all_met &= met;
         lines.push(format!(
-            "null: no_significant_discrepancy {ok}/{null_n} (required ≥ 19/20): {}",
+            "| none (null) | no_significant_discrepancy {ok}/{null_n}, false alarms {}/{null_n} ({:.0} %) | required ≥ 19/20 | {} |",
+            null_n as usize - ok,
+            100.0 * (null_n as usize - ok) as f64 / null_n.max(1) as f64,
             verdict(met)
         ));
     }
@@ -107,17 +130,37 @@ fn main() {
         if !wanted(effect) {
             continue;
         }
-        let (mut named, mut inside) = (0, 0);
+        let base = std::env::var("BASE_SEED")
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(base);
+        let (mut named, mut inside, mut alone, mut in_ci, mut gain) = (0, 0, 0, 0, 0);
+        let mut ratios = Vec::new();
         for s in base..base + mech_n {
             let (d, t) = run(effect, s, verbose);
             let (n, c) = recovered(&d, &t);
             named += n as usize;
             inside += c as usize;
+            alone += (d.verdict == "explained"
+                && d.accepted.len() == 1
+                && d.accepted[0].mechanism == t.effect) as usize;
+            if let Some(a) = d.accepted.iter().find(|a| a.mechanism == t.effect) {
+                let (name, value) = &t.effect_parameters[0];
+                in_ci += a
+                    .ci95
+                    .get(name)
+                    .is_some_and(|ci| ci[0] <= *value && *value <= ci[1])
+                    as usize;
+            }
+            gain += (d.gain.heldout_error_ratio < 1.0) as usize;
+            ratios.push(d.gain.heldout_error_ratio);
         }
+        ratios.sort_by(|a, b| a.partial_cmp(b).unwrap());
+        let median = ratios.get(ratios.len() / 2).copied().unwrap_or(f64::NAN);
         let met = named >= 4 && inside >= 3;
         all_met &= met;
         lines.push(format!(
-            "{effect}: named {named}/{mech_n} (required ≥ 4/5), true parameter in the 95 % interval {inside}/{mech_n} (required ≥ 3/5): {}",
+            "| {effect} | accepted {named}/{mech_n}, alone {alone}/{mech_n}, truth in 95 % CI {in_ci}/{mech_n}, held-out gain {gain}/{mech_n} (median ratio {median:.3}); CI and gain together {inside}/{mech_n} | required accepted ≥ 4/5, CI and gain ≥ 3/5 | {} |",
             verdict(met)
         ));
     }
@@ -147,7 +190,7 @@ fn main() {
         let met = tied && resolved;
         all_met &= met;
         lines.push(format!(
-            "confusable pair: one amplitude → {} {:?} (required ambiguous between friction and viscoelasticity), two amplitudes → {} (required rubber_friction accepted): {}",
+            "| confusable pair (seed 8001) | one amplitude → {} {:?}, two amplitudes → {} | required ambiguous between friction and viscoelasticity, then rubber_friction accepted | {} |",
             d1.verdict,
             d1.ambiguous_between,
             d2.verdict,
@@ -155,6 +198,8 @@ fn main() {
         ));
     }
     println!("---");
+    println!("| case | measured | required | judgement |");
+    println!("|---|---|---|---|");
     for l in &lines {
         println!("{l}");
     }

@@ -2,7 +2,7 @@
 //! record's periods and reduced with the same harmonic code as the measurements; a
 //! time-domain test is simulated at the record's sample times.
 
-use super::force::load_cell_force;
+use super::force::{load_cell_force, load_cell_force_steady_sine};
 use super::parameters::RigParameters;
 use super::rig::{Excitation, GasTrajectory, Numerics, RigSetup, SimError, simulate_gas};
 use crate::reduce::{SineChannels, SineReduction, reduce_sine};
@@ -81,9 +81,10 @@ pub fn finish_sine(
     numerics: Numerics,
     frequency_hz: f64,
 ) -> Result<SineReduction, SimError> {
-    let force = load_cell_force(
+    let force = load_cell_force_steady_sine(
         params,
         numerics.ve_branches,
+        frequency_hz,
         &gas.time_s,
         &gas.z_m,
         &gas.zdd_m_per_s2,

@@ -75,7 +75,7 @@ impl Numerics {
             // The staggered grid's fastest mode is ω ≈ 2c/Δx and RK4 is stable on the
             // imaginary axis up to |ω h| = 2√2, i.e. Courant ≤ √2; 1.3 keeps an 8 % margin.
             courant: 1.3,
-            ve_branches: 10,
+            ve_branches: 20,
             dt_max_samples_s: 0.02,
         }
     }
@@ -88,7 +88,7 @@ impl Numerics {
             steps_per_period: 200,
             cells_per_m: 10.0,
             courant: 0.6,
-            ve_branches: 40,
+            ve_branches: 80,
             dt_max_samples_s: 1e-3,
         }
     }

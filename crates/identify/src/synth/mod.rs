@@ -324,6 +324,15 @@ pub fn generate_sized(
         .map(|(i, plan)| {
             let mut rng = Rng::stream(seed, 1000 + i as u64);
             let mut p = truth.parameters.clone();
+            if plan.sine.is_none() {
+                // The distributed pipe's cells are acoustic (isentropic, linearised about the
+                // initial state): valid for the dwells' sub-per-cent density swings, not for
+                // the slow tests' large pressure changes held for minutes, where the line's
+                // gas follows the chambers' heat exchange and the waves have died out. There
+                // the line is lumped, its volume shared by the chambers (as in the fitted
+                // model).
+                p.pipe_distributed_fraction = 0.0;
+            }
             let p0 = truth.initial_pressures_pa[i];
             let setup = RigSetup {
                 ambient_pa: protocol.ambient_pa,

@@ -692,11 +692,16 @@ pub fn identify(
                 };
                 if opts.verbose {
                     eprintln!(
-                        "[{:7.1} s] round {round}: refitted {} (J = {:.1}, {} evaluations)",
+                        "[{:7.1} s] round {round}: refitted {} (J = {:.1}, {} parameters, {})",
                         t0.elapsed().as_secs_f64(),
                         m.name,
                         ef.objective,
-                        ef.theta.len()
+                        ef.theta.len(),
+                        if ef.converged {
+                            "converged"
+                        } else {
+                            "iteration limit reached"
+                        }
                     );
                 }
                 let n_base = current.theta.len();
