@@ -239,10 +239,12 @@ pub struct DqqScenario {
     /// 60 s twist test takes 6–40× less wall time with the same ΔQ/Q.
     pub rtol: f64,
     /// Absolute tolerance of the mechanical coordinates and velocities (m, rad, m/s, rad/s;
-    /// default 1e-6). At rest the velocities are zero, so the relative part of their error
+    /// default 1e-7). At rest the velocities are zero, so the relative part of their error
     /// weights vanishes and this value alone sets the step: 1e-8 made the standing car take
     /// 4–7 ms steps for the whole run, limited by the wheelsets' pitch and longitudinal
-    /// velocities (creep-damped modes of no consequence for the wheel loads).
+    /// velocities (creep-damped modes of no consequence for the wheel loads); 1e-6 let the
+    /// pneumatic H2 car with its soft warp mode leave the solution depending on the output
+    /// grid (test `pneumatic_h2_twist_does_not_depend_on_the_output_grid`).
     pub atol_mechanics: f64,
     /// Factor on `atol_mechanics` for the wheelset velocities (default 100, as the running
     /// car): their modes on the contact stiffness are the fastest of the car.
@@ -275,7 +277,7 @@ impl Default for DqqScenario {
             circuit: CircuitEdits::default(),
             output_interval_s: 0.1,
             rtol: 1e-5,
-            atol_mechanics: 1e-6,
+            atol_mechanics: 1e-7,
             wheelset_rate_atol_factor: 100.0,
             atol_multipliers_n: 1e-3,
             orifice_dp_small_pa: Some(40.0),

@@ -147,3 +147,30 @@ fn three_point_and_h2_cars_limit_the_wheel_load_variation_in_twist() {
         assert!(high.dqq_max < two_valves.dqq_max);
     }
 }
+
+/// The solution does not depend on where the outputs fall: the pneumatic H2 car with its soft
+/// warp mode, h_eq 0, no valves, sampled every 0.05 s and every 0.1 s (with mechanical
+/// absolute tolerances of 1e-6 m the 0.05 s run left the solution from 6 s on and ended with
+/// ΔQ/Q max 0.100 at 9.4 s instead of 0.079 at 10.4 s).
+#[test]
+fn pneumatic_h2_twist_does_not_depend_on_the_output_grid() {
+    let s = without_valves(spec("metro_pneumatic_h2_low_stiffness.toml"));
+    let at = |dt: f64| {
+        let sc = DqqScenario {
+            t_end_s: 15.0,
+            output_interval_s: dt,
+            heat_transfer_w_per_k: Some(0.0),
+            ..Default::default()
+        };
+        run_dqq(&s, &sc).unwrap_or_else(|e| panic!("output every {dt} s: {e}"))
+    };
+    let (a, b) = (at(0.05), at(0.1));
+    println!(
+        "ΔQ/Q max {:.5} (0.05 s) / {:.5} (0.1 s)",
+        a.dqq_max, b.dqq_max
+    );
+    assert!((a.dqq_max - b.dqq_max).abs() < 1e-3);
+    for (x, y) in a.dqq_max_per_wheel.iter().zip(&b.dqq_max_per_wheel) {
+        assert!((x - y).abs() < 2e-3, "{x} vs {y}");
+    }
+}
