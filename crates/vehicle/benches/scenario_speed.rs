@@ -33,11 +33,13 @@
 //! fails on the √Δp branch unless the regularisation is ≥ 100 Pa (all valves at 1e-4:
 //! 10 Pa 4.5×, 3360 convergence failures; 100 Pa 87×). `--example dqq_solver_study` runs one
 //! case with a chosen rtol, regularisation and tolerance and prints the wall-time split.
-//! The mechanical absolute tolerance of the standing car is now 1e-7 (1e-6 let the pneumatic
-//! H2 twist depend on the output grid, test `pneumatic_h2_twist_does_not_depend_on_the_output_grid`):
-//! three runs on the 2-core machine with nothing else running, dqq all valves 77–94×
-//! (12 386 steps, ΔQ/Q max 0.4218), no valves 218–257×, leak 1400×, loading 352–362×,
-//! curve with valves 139–141×, comfort 20 m/s 46.5–52.9×, comfort 10 m/s 27.5–36.5×.
+//! The standing car's coordinates now have an absolute tolerance of 1e-7 (1e-6 let the
+//! pneumatic H2 twist depend on the output grid, test
+//! `pneumatic_h2_twist_does_not_depend_on_the_output_grid`), its velocities 1e-6
+//! (`velocity_atol_factor`; all at 1e-7: dqq all valves 77–94×, 12 386 steps). Runs on the
+//! 2-core machine with nothing else running: dqq all valves 122–157× (5151 steps, ΔQ/Q max
+//! 0.4218), no valves 549–587×, leak 1400–1500×, loading 352–362×, curve with valves
+//! 139–141×, comfort 20 m/s 46.5–52.9×, comfort 10 m/s 27.5–36.5×.
 //!
 //! Running car (curve, comfort): each run also prints the wall-time split (residual,
 //! Jacobian, LU factor and solve, events with their re-initialisation) and the unknowns with

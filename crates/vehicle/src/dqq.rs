@@ -238,14 +238,18 @@ pub struct DqqScenario {
     /// rate ≈ 1 even with a fresh Jacobian), and about every other step fails. At 1e-5 the
     /// 60 s twist test takes 6–40× less wall time with the same ΔQ/Q.
     pub rtol: f64,
-    /// Absolute tolerance of the mechanical coordinates and velocities (m, rad, m/s, rad/s;
-    /// default 1e-7). At rest the velocities are zero, so the relative part of their error
+    /// Absolute tolerance of the mechanical coordinates (m, rad; default 1e-7; the velocities
+    /// take it × `velocity_atol_factor`). At rest the velocities are zero, so the relative part of their error
     /// weights vanishes and this value alone sets the step: 1e-8 made the standing car take
     /// 4–7 ms steps for the whole run, limited by the wheelsets' pitch and longitudinal
     /// velocities (creep-damped modes of no consequence for the wheel loads); 1e-6 let the
     /// pneumatic H2 car with its soft warp mode leave the solution depending on the output
     /// grid (test `pneumatic_h2_twist_does_not_depend_on_the_output_grid`).
     pub atol_mechanics: f64,
+    /// Factor on `atol_mechanics` for the velocities (default 10: 1e-6 m/s, rad/s; the
+    /// coordinates at 1e-6 m let the pneumatic H2 twist depend on the output grid, the
+    /// velocities at 1e-6 do not, and they set the step of the standing car).
+    pub velocity_atol_factor: f64,
     /// Factor on `atol_mechanics` for the wheelset velocities (default 100, as the running
     /// car): their modes on the contact stiffness are the fastest of the car.
     pub wheelset_rate_atol_factor: f64,
@@ -278,6 +282,7 @@ impl Default for DqqScenario {
             output_interval_s: 0.1,
             rtol: 1e-5,
             atol_mechanics: 1e-7,
+            velocity_atol_factor: 10.0,
             wheelset_rate_atol_factor: 100.0,
             atol_multipliers_n: 1e-3,
             orifice_dp_small_pa: Some(40.0),
@@ -292,6 +297,7 @@ impl DqqScenario {
             ("output_interval_s", self.output_interval_s),
             ("rtol", self.rtol),
             ("atol_mechanics", self.atol_mechanics),
+            ("velocity_atol_factor", self.velocity_atol_factor),
             ("wheelset_rate_atol_factor", self.wheelset_rate_atol_factor),
             ("atol_multipliers_n", self.atol_multipliers_n),
         ];
@@ -699,8 +705,8 @@ impl DqqSetup {
     }
 
     /// Absolute tolerances of the run: the circuit's own scales times rtol (chamber masses
-    /// and energies, flows, accounts), `atol_mechanics` for the coordinates and velocities
-    /// (× `wheelset_rate_atol_factor` for the wheelset velocities), `atol_multipliers_n` for
+    /// and energies, flows, accounts), `atol_mechanics` for the coordinates, × `velocity_atol_factor`
+    /// for the velocities (× `wheelset_rate_atol_factor` for the wheelset velocities), `atol_multipliers_n` for
     /// the constraint multipliers.
     pub fn absolute_tolerances(&self) -> Vec<f64> {
         let dae = &self.dae;
@@ -709,9 +715,8 @@ impl DqqSetup {
         let model = &dae.vehicle().model;
         let layout = *dae.layout();
         let (nv, nc) = (model.nv(), model.nc());
-        for start in [layout.q, layout.v] {
-            atol[start..start + nv].fill(sc.atol_mechanics);
-        }
+        atol[layout.q..layout.q + nv].fill(sc.atol_mechanics);
+        atol[layout.v..layout.v + nv].fill(sc.atol_mechanics * sc.velocity_atol_factor);
         for start in [layout.mu, layout.lambda] {
             atol[start..start + nc].fill(sc.atol_multipliers_n);
         }
