@@ -19,7 +19,6 @@ use crate::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
 use crate::loading::{SampleSink, absolute_tolerances};
 use crate::sampled_run::{AirColumns, PneumaticDae, push_circuit_log, start_solver};
 use crate::secondary::{PneumaticOptions, PneumaticSecondary};
-use crate::spec::PneumaticEntry;
 use crate::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
 use nalgebra::{DMatrix, DVector};
 use pneumetro_dae::{Bdf, Dae, SolverOptions, SolverProfile, SolverStats, Tolerance};
@@ -94,23 +93,7 @@ impl CircuitEdits {
             return Ok(spec.clone());
         }
         let file = spec.file.as_str();
-        let entry = spec.pneumatic.as_ref().ok_or_else(|| {
-            VehicleError::invalid(file, "pneumatic", "the vehicle has no [pneumatic] section")
-        })?;
-        let mut table = match (&entry.circuit_file, &entry.circuit) {
-            (Some(f), None) => {
-                // the circuit file with its `extends` chain resolved
-                crate::spec::read_with_extends(&spec.folder.join(f))?
-            }
-            (None, Some(t)) => t.clone(),
-            _ => {
-                return Err(VehicleError::invalid(
-                    file,
-                    "pneumatic",
-                    "give exactly one of circuit_file and circuit",
-                ));
-            }
-        };
+        let mut table = spec.circuit_table()?;
         for (keep, key) in [
             (self.levelling_valves, "levelling_valve"),
             (self.safety_valves, "safety_valve"),
@@ -150,12 +133,7 @@ impl CircuitEdits {
                 }
             }
         }
-        let mut out = spec.clone();
-        out.pneumatic = Some(PneumaticEntry {
-            circuit_file: None,
-            circuit: Some(table),
-        });
-        Ok(out)
+        Ok(spec.with_inline_circuit(table))
     }
 }
 
@@ -167,20 +145,7 @@ fn with_circuit_option(
     value: toml::Value,
 ) -> Result<VehicleSpec, VehicleError> {
     let file = spec.file.as_str();
-    let entry = spec.pneumatic.as_ref().ok_or_else(|| {
-        VehicleError::invalid(file, "pneumatic", "the vehicle has no [pneumatic] section")
-    })?;
-    let mut table = match (&entry.circuit_file, &entry.circuit) {
-        (Some(f), None) => crate::spec::read_with_extends(&spec.folder.join(f))?,
-        (None, Some(t)) => t.clone(),
-        _ => {
-            return Err(VehicleError::invalid(
-                file,
-                "pneumatic",
-                "give exactly one of circuit_file and circuit",
-            ));
-        }
-    };
+    let mut table = spec.circuit_table()?;
     match table
         .entry("options")
         .or_insert_with(|| toml::Value::Table(toml::Table::new()))
@@ -196,12 +161,7 @@ fn with_circuit_option(
             ));
         }
     }
-    let mut out = spec.clone();
-    out.pneumatic = Some(PneumaticEntry {
-        circuit_file: None,
-        circuit: Some(table),
-    });
-    Ok(out)
+    Ok(spec.with_inline_circuit(table))
 }
 
 /// Parameters of the ΔQ/Q test (SI).

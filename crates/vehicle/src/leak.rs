@@ -35,7 +35,6 @@
 use crate::VehicleError;
 use crate::VehicleSpec;
 use crate::dqq::{CircuitEdits, DqqError, DqqRun, DqqScenario, DqqSetup};
-use crate::spec::PneumaticEntry;
 
 /// Regime a leak point settles in (Fig. 4.21).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -353,21 +352,7 @@ pub fn leak_setup(spec: &VehicleSpec, sc: &LeakScenario) -> Result<DqqSetup, Dqq
 pub fn failure_spec(spec: &VehicleSpec, sc: &LeakScenario) -> Result<VehicleSpec, DqqError> {
     let base = sc.car.circuit.apply(spec)?;
     let file = base.file.as_str();
-    let entry = base.pneumatic.as_ref().ok_or_else(|| {
-        VehicleError::invalid(file, "pneumatic", "the vehicle has no [pneumatic] section")
-    })?;
-    let mut table = match (&entry.circuit_file, &entry.circuit) {
-        (Some(f), None) => crate::spec::read_with_extends(&base.folder.join(f))?,
-        (None, Some(t)) => t.clone(),
-        _ => {
-            return Err(VehicleError::invalid(
-                file,
-                "pneumatic",
-                "give exactly one of circuit_file and circuit",
-            )
-            .into());
-        }
-    };
+    let mut table = base.circuit_table()?;
     let invalid =
         |item: &str, msg: String| DqqError::Vehicle(VehicleError::invalid(file, item, msg));
     let mut orifice = toml::Table::new();
@@ -375,7 +360,7 @@ pub fn failure_spec(spec: &VehicleSpec, sc: &LeakScenario) -> Result<VehicleSpec
     match sc.failure {
         Failure::Leak => {
             if sc.conductance_m3_per_s_pa == 0.0 {
-                return Ok(with_circuit(&base, table));
+                return Ok(base.with_inline_circuit(table));
             }
             orifice.insert("name".into(), format!("leak_{}", sc.chamber).into());
             orifice.insert(
@@ -447,7 +432,7 @@ pub fn failure_spec(spec: &VehicleSpec, sc: &LeakScenario) -> Result<VehicleSpec
             ));
         }
     }
-    Ok(with_circuit(&base, table))
+    Ok(base.with_inline_circuit(table))
 }
 
 /// Largest sonic conductance of a levelling valve's table (its full opening), m³/(s·Pa).
@@ -464,15 +449,6 @@ fn full_conductance(valve: &toml::Value) -> Option<f64> {
         .filter(|a| a.iter().all(|x| num(x).is_some_and(|x| x >= 0.0)))
         .map(|a| a.iter().filter_map(num).fold(0.0, f64::max))
         .fold(None, |m: Option<f64>, x| Some(m.map_or(x, |m| m.max(x))))
-}
-
-fn with_circuit(spec: &VehicleSpec, table: toml::Table) -> VehicleSpec {
-    let mut out = spec.clone();
-    out.pneumatic = Some(PneumaticEntry {
-        circuit_file: None,
-        circuit: Some(table),
-    });
-    out
 }
 
 /// Sonic conductance of the failure's orifice in the circuit of `spec` (the leak, the burst

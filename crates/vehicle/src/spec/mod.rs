@@ -64,4 +64,32 @@ impl VehicleSpec {
         spec.folder = folder.to_path_buf();
         Ok(spec)
     }
+
+    /// The pneumatic circuit as a TOML table: the circuit file with its `extends` chain
+    /// resolved, or a copy of the inline table.
+    pub fn circuit_table(&self) -> Result<toml::Table, VehicleError> {
+        let file = self.file.as_str();
+        let entry = self.pneumatic.as_ref().ok_or_else(|| {
+            VehicleError::invalid(file, "pneumatic", "the vehicle has no [pneumatic] section")
+        })?;
+        match (&entry.circuit_file, &entry.circuit) {
+            (Some(f), None) => read_with_extends(&self.folder.join(f)),
+            (None, Some(t)) => Ok(t.clone()),
+            _ => Err(VehicleError::invalid(
+                file,
+                "pneumatic",
+                "give exactly one of circuit_file and circuit",
+            )),
+        }
+    }
+
+    /// This vehicle with `circuit` as its inline pneumatic circuit.
+    pub fn with_inline_circuit(&self, circuit: toml::Table) -> VehicleSpec {
+        let mut out = self.clone();
+        out.pneumatic = Some(PneumaticEntry {
+            circuit_file: None,
+            circuit: Some(circuit),
+        });
+        out
+    }
 }
