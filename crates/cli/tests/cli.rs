@@ -186,6 +186,34 @@ fn compare_is_a_scenario_that_checks_its_parameters() {
 }
 
 #[test]
+fn dqq_solver_settings_are_checked_against_their_range() {
+    // the standing car's tolerance and regularisation are scenario parameters; a value outside
+    // the range is refused with the field and the range named, before any run starts
+    let dir = scratch("dqq_settings");
+    let car = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../vehicles/metro_reference.toml"
+    );
+    for (set, range) in [
+        (
+            "orifice_dp_small_pa=-1",
+            "0 ≤ orifice_dp_small_pa ≤ 10000 Pa",
+        ),
+        ("atol_mechanics_m=0.1", "atol_mechanics_m ≤ 0.001 m"),
+    ] {
+        let args = ["run", "dqq", "--vehicle", car, "--set", set, "--out", "o"];
+        let o = pneumetro(&dir, &args);
+        assert_eq!(code(&o), 2, "{args:?}");
+        let e = stderr(&o);
+        assert!(
+            e.contains(range),
+            "{args:?} must name the field and range: {e}"
+        );
+        assert!(!dir.join("o").exists());
+    }
+}
+
+#[test]
 fn modes_of_the_reference_car_and_of_a_missing_file() {
     let dir = scratch("modes");
     let car = concat!(

@@ -53,6 +53,23 @@ const RIG_END: ParameterSpec = ParameterSpec::positive(
 )
 .with_default(ParamDefault::Number(10.0));
 
+const ATOL_MECHANICS: ParameterSpec = ParameterSpec::number(
+    "atol_mechanics_m",
+    "m",
+    "absolute tolerance of the mechanical coordinates (m, rad); velocities take 10× it (default 1e-7: 1e-6 lets the pneumatic H2 twist depend on the output grid)",
+    1e-12,
+    1e-3,
+)
+.with_default(ParamDefault::Number(1e-7));
+const ORIFICE_DP_SMALL: ParameterSpec = ParameterSpec::number(
+    "orifice_dp_small_pa",
+    "Pa",
+    "regularisation width of the circuit's square-root pressure-drop laws for this run (numerical; the 9 mm orifice's physical laminar transition is 3–10 Pa; 0 keeps the circuit file's value)",
+    0.0,
+    1e4,
+)
+.with_default(ParamDefault::Number(40.0));
+
 const RIG_RAMP: ParameterSpec = ParameterSpec::choice(
     "rig_ramp",
     "time shape of the rail lift: linear (thesis Fig. 4.8b; the integration restarts from the post-impact state at both velocity steps) or smooth (smoothstep 3τ² − 2τ³, no velocity step)",
@@ -199,6 +216,8 @@ impl ScenarioRunner for Dqq {
             RIG_START,
             RIG_END,
             RIG_RAMP,
+            ATOL_MECHANICS,
+            ORIFICE_DP_SMALL,
         ]
     }
     fn run(&self, run: &ResolvedRun, out: &OutputDir) -> Result<Summary, RunError> {
@@ -215,6 +234,8 @@ impl ScenarioRunner for Dqq {
             rig_end_s: run.number("rig_end_s")?,
             ramp: ramp_shape(run.text("rig_ramp")?),
             circuit: valve_edits(run.text("valves")?),
+            atol_mechanics: run.number("atol_mechanics_m")?,
+            orifice_dp_small_pa: Some(run.number("orifice_dp_small_pa")?).filter(|&dp| dp > 0.0),
             ..Default::default()
         };
         let setup = DqqSetup::new(&spec, &sc).map_err(run_error)?;
