@@ -1,6 +1,7 @@
 //! Physical validation of the rig model against published values.
 
 use nalgebra::Complex;
+use pneumetro_identify::model::air::MU_AIR;
 use pneumetro_identify::model::predict::predict_sine;
 use pneumetro_identify::model::{LineGeometry, Numerics, RigParameters, RigSetup};
 
@@ -31,6 +32,7 @@ fn table_2_1(h: f64, tank: bool) -> (RigSetup, RigParameters) {
         ambient_k: 293.0,
         tank: tank.then_some((0.027 - half, line)),
         p0_gauge_pa: 3.0e5,
+        line_viscosity_pa_s: MU_AIR,
         vent: None,
     };
     (setup, p)
@@ -95,6 +97,7 @@ fn distributed_pipe_shows_the_second_resonance_of_a_long_pipe() {
         ambient_k: 293.0,
         tank: Some((0.100, line)),
         p0_gauge_pa: 4.0e5,
+        line_viscosity_pa_s: MU_AIR,
         vent: None,
     };
     let freqs: Vec<f64> = (0..9).map(|i| 13.0 + i as f64).collect();
@@ -149,6 +152,7 @@ fn slow_test_steps_match_fine_steps() {
             },
         )),
         p0_gauge_pa: 3.0e5,
+        line_viscosity_pa_s: MU_AIR,
         vent: None,
     };
     let t: Vec<f64> = (0..1300).map(|k| k as f64 * 0.05).collect();

@@ -5,6 +5,7 @@ pub mod air;
 pub mod force;
 pub mod integrator;
 pub mod parameters;
+pub mod pneumatic_rig;
 pub mod predict;
 pub mod rig;
 

@@ -2,6 +2,7 @@
 //! 2.13, 2.16) and the extension parameters of every library mechanism, each with its null
 //! value (the value at which the extended model equals the baseline).
 
+use pneumetro_pneumatic::chamber::{AreaLaw, VolumeLaw};
 use serde::Serialize;
 
 /// Wall thermal inertia of one chamber (thesis Eq. 2.14).
@@ -114,13 +115,30 @@ impl RigParameters {
         h.finish()
     }
 
-    /// Effective area at displacement z, m².
+    /// The baseline effective-area law of the pneumatic crate, A_e0 + (dA_e/dz) z (Eq. 2.3).
+    pub fn area_law(&self) -> AreaLaw {
+        AreaLaw::Linear {
+            nominal_m2: self.ae0_m2,
+            gradient_m: self.dae_dz_m,
+        }
+    }
+
+    /// The bellows volume law of the pneumatic crate, V_b0 + (dV_b/dz) z (Eq. 2.1).
+    pub fn volume_law(&self) -> VolumeLaw {
+        VolumeLaw::Linear {
+            nominal_m3: self.v_b0_m3,
+            gradient_m2: self.dvb_dz_m2,
+        }
+    }
+
+    /// Effective area at displacement z, m²: the law of Eq. 2.3 plus the curvature of
+    /// `eff_area_nonlinearity`, ½ A_e'' z².
     pub fn effective_area(&self, z_m: f64) -> f64 {
-        self.ae0_m2 + self.dae_dz_m * z_m + 0.5 * self.d2ae_dz2 * z_m * z_m
+        self.area_law().eval(z_m).0 + 0.5 * self.d2ae_dz2 * z_m * z_m
     }
 
     /// Bellows volume at displacement z, m³ (Eq. 2.1).
     pub fn bellows_volume(&self, z_m: f64) -> f64 {
-        self.v_b0_m3 + self.dvb_dz_m2 * z_m
+        self.volume_law().eval(z_m).0
     }
 }

@@ -3,11 +3,28 @@
 //! (Eq. 2.14), a lumped incompressible differential pipe (Eq. 2.16, with a laminar term so the
 //! loss is regular at zero flow) or a 1-D staggered finite-volume pipe, and a bellows leak.
 //! The displacement is imposed (the actuator is displacement-controlled).
+//!
+//! Every component law is the pneumatic crate's (`pneumetro_pneumatic`), the one the vehicle
+//! circuits and `pneumetro_pneumatic::rig` use: the gas ([`super::air::AIR`]), the bellows
+//! volume law ([`pneumetro_pneumatic::chamber::VolumeLaw`]), the heat-transfer laws
+//! ([`HeatTransfer`]), the chamber balances ([`pneumetro_pneumatic::chamber::balance`]), the
+//! entry temperature of §2.5.1 ([`EntryTemperature::Upstream`]) and the line law of Eq. 2.16
+//! with its Poiseuille term ([`IncompressiblePipe`]). What is this crate's own is the state
+//! (M, T per chamber) and its explicit Runge–Kutta integration, the sharp upwind switch
+//! (no regularisation width) and the acoustic cells of `pipe_wave`. The test
+//! `tests/rig_crosscheck.rs` compares it with `pneumetro_pneumatic::rig` on the bench protocol.
 
 use super::air::{CP, CV, GAMMA, MU_AIR, R_AIR, sound_speed};
 use super::integrator::{RkMethod, RkStepper};
 use super::parameters::RigParameters;
 use nalgebra::Complex;
+use pneumetro_pneumatic::chamber::HeatTransfer;
+use pneumetro_pneumatic::chamber::balance::{
+    enthalpy_flow_w, internal_energy_rate_w, temperature_rate_k_per_s,
+};
+use pneumetro_pneumatic::flow::enthalpy::EntryTemperature;
+use pneumetro_pneumatic::flow::incompressible::IncompressiblePipe;
+use pneumetro_pneumatic::rig::Motion;
 
 /// Geometry of the line between bellows and tank.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -38,6 +55,10 @@ pub struct RigSetup {
     pub tank: Option<(f64, LineGeometry)>,
     /// Gauge pressure at the start, Pa.
     pub p0_gauge_pa: f64,
+    /// Dynamic viscosity of the line's air in its laminar (Poiseuille) loss term, Pa·s
+    /// ([`MU_AIR`] in the fitted model and the generator; 0 drops the term, leaving the
+    /// turbulent loss of Eq. 2.16 alone as in `pneumetro_pneumatic::rig`).
+    pub line_viscosity_pa_s: f64,
     /// Vent of a deflate test: opening time, s, and linear conductance, kg/(s·Pa), from the
     /// bellows to the atmosphere (used by the data generator; the fitted model treats deflate
     /// tests algebraically from the measured pressure).
@@ -109,6 +130,9 @@ pub enum Excitation<'a> {
     },
     /// Piecewise-linear through measured samples (held outside their span).
     Samples { time_s: &'a [f64], z_m: &'a [f64] },
+    /// A displacement history of the pneumatic rig (the same z(t), ż(t) that drives
+    /// `pneumetro_pneumatic::rig`; z̈ by a central difference of ż).
+    Motion(&'a Motion),
 }
 
 impl Excitation<'_> {
@@ -147,6 +171,12 @@ impl Excitation<'_> {
                 let (t0, t1) = (time_s[k - 1], time_s[k]);
                 let s = (z_m[k] - z_m[k - 1]) / (t1 - t0);
                 (z_m[k - 1] + s * (t - t0), s, 0.0)
+            }
+            Excitation::Motion(m) => {
+                let (z, zd) = m.eval(t);
+                let h = 1e-6;
+                let zdd = (m.eval(t + h).1 - m.eval(t - h).1) / (2.0 * h);
+                (z, zd, zdd)
             }
         }
     }
@@ -202,42 +232,49 @@ enum PipeLayout {
     },
 }
 
-/// Per-face constants of the distributed pipe (interior faces one cell long, the two end
-/// faces half a cell): A/len, ½ξ·len/L, 32 μ len/d², and 1/A.
-#[derive(Clone, Copy, Default)]
-struct FaceCoefficients {
-    coef_mid: f64,
-    coef_end: f64,
-    quad_mid: f64,
-    quad_end: f64,
-    lam_mid: f64,
-    lam_end: f64,
-    inv_area: f64,
+/// The line laws of the distributed pipe's faces (Eq. 2.16 per face): interior faces one
+/// cell long, the two end faces half a cell, each with its share ξ·len/L of the loss.
+#[derive(Clone, Copy)]
+struct FacePipes {
+    mid: IncompressiblePipe,
+    end: IncompressiblePipe,
 }
 
-impl FaceCoefficients {
+impl FacePipes {
     fn new(line: &LineGeometry, loss: f64, dx: f64) -> Self {
-        let a = line.area_m2();
-        let d2 = line.diameter_m * line.diameter_m;
-        let of = |len: f64| {
-            (
-                a / len,
-                0.5 * loss * len / line.length_m,
-                32.0 * MU_AIR * len / d2,
-            )
+        let of = |len: f64| IncompressiblePipe {
+            area_m2: line.area_m2(),
+            length_m: len,
+            loss_coefficient: loss * len / line.length_m,
         };
-        let (coef_mid, quad_mid, lam_mid) = of(dx);
-        let (coef_end, quad_end, lam_end) = of(0.5 * dx);
         Self {
-            coef_mid,
-            coef_end,
-            quad_mid,
-            quad_end,
-            lam_mid,
-            lam_end,
-            inv_area: 1.0 / a,
+            mid: of(dx),
+            end: of(0.5 * dx),
         }
     }
+}
+
+/// The heat-transfer law of a chamber: Newton exchange h_eq (Eq. 2.13) without wall capacity,
+/// else the lumped wall of Eq. 2.14 with gas-side conductance h_eq/κ and ambient-side
+/// h_eq/(1 − κ) (steady conductance h_eq whatever the capacity).
+fn heat_law(h: f64, capacity: f64, kappa: f64) -> HeatTransfer {
+    if capacity > 0.0 {
+        HeatTransfer::Wall {
+            inner_w_per_k: h / kappa,
+            outer_w_per_k: h / (1.0 - kappa),
+            heat_capacity_j_per_k: capacity,
+        }
+    } else {
+        HeatTransfer::Newton { h_w_per_k: h }
+    }
+}
+
+/// Enthalpy flow into a chamber at `t_chamber` for a flow `q` into it from air at `t_from`:
+/// the upstream hypothesis of §2.5.1 with a sharp switch.
+fn enthalpy_in(q: f64, t_from: f64, t_chamber: f64, t_amb: f64) -> f64 {
+    let entering = if q > 0.0 { 1.0 } else { 0.0 };
+    let t_in = EntryTemperature::Upstream.entering(t_from, t_chamber, t_amb, q.abs(), CP);
+    enthalpy_flow_w(q, entering, t_in, t_chamber, CP)
 }
 
 /// One rig model evaluation: fixed setup, parameters and numerics.
@@ -251,7 +288,11 @@ pub struct RigOde<'a> {
     tank_volume_m3: f64,
     cell_volume_m3: f64,
     dx_m: f64,
-    faces: FaceCoefficients,
+    faces: Option<FacePipes>,
+    /// The lumped line's law (Eq. 2.16).
+    line_pipe: Option<IncompressiblePipe>,
+    heat_bellows: HeatTransfer,
+    heat_tank: HeatTransfer,
     p_ref: f64,
     rho_ref: f64,
 }
@@ -265,7 +306,8 @@ impl<'a> RigOde<'a> {
         let mut tank_volume = 0.0;
         let mut cell_volume = 0.0;
         let mut dx = 0.0;
-        let mut faces = FaceCoefficients::default();
+        let mut faces = None;
+        let mut line_pipe = None;
         let tank = setup.tank.as_ref().map(|(vt, line)| {
             tank_volume = *vt;
             let wall_t = params.wall_tank.capacity_j_per_k > 0.0;
@@ -275,7 +317,7 @@ impl<'a> RigOde<'a> {
             let pipe = if phi > 1e-6 {
                 let cells = ((line.length_m * numerics.cells_per_m).ceil() as usize).max(3);
                 dx = line.length_m / cells as f64;
-                faces = FaceCoefficients::new(line, params.line_loss[line.index], dx);
+                faces = Some(FacePipes::new(line, params.line_loss[line.index], dx));
                 cell_volume = phi * line.area_m2() * dx;
                 end_volume = (1.0 - phi).max(0.0) * 0.5 * line.volume_m3();
                 let first_mass = n;
@@ -289,6 +331,11 @@ impl<'a> RigOde<'a> {
                 }
             } else {
                 end_volume = 0.5 * line.volume_m3();
+                line_pipe = Some(IncompressiblePipe {
+                    area_m2: line.area_m2(),
+                    length_m: line.length_m,
+                    loss_coefficient: params.line_loss[line.index],
+                });
                 let q = n;
                 n += 1;
                 PipeLayout::Lumped { q }
@@ -306,6 +353,17 @@ impl<'a> RigOde<'a> {
             cell_volume_m3: cell_volume,
             dx_m: dx,
             faces,
+            line_pipe,
+            heat_bellows: heat_law(
+                params.h_bellows_w_per_k,
+                params.wall_bellows.capacity_j_per_k,
+                params.wall_split,
+            ),
+            heat_tank: heat_law(
+                params.h_tank_w_per_k,
+                params.wall_tank.capacity_j_per_k,
+                params.wall_split,
+            ),
             p_ref,
             rho_ref: p_ref / (R_AIR * setup.ambient_k),
         }
@@ -379,35 +437,24 @@ impl<'a> RigOde<'a> {
         y
     }
 
-    fn pipe_loss_pa(&self, line: &LineGeometry, length: f64, rho: f64, q: f64) -> f64 {
-        let a = line.area_m2();
-        let w = q / (rho * a);
-        let xi = self.params.line_loss[line.index] * length / line.length_m;
-        xi * 0.5 * rho * w * w.abs()
-            + 32.0 * MU_AIR * length * w / (line.diameter_m * line.diameter_m)
-    }
-
     /// Time derivative of the state.
     pub fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64], exc: &Excitation<'_>) {
         let p = self.params;
         let ta = self.setup.ambient_k;
         let pa = self.setup.ambient_pa;
+        let mu = self.setup.line_viscosity_pa_s;
         let (z, zd, _) = exc.eval(t);
-        let vb = p.bellows_volume(z) + self.end_volume_m3;
-        let dvb = p.dvb_dz_m2 * zd;
+        let (vb0, dvb_dz) = p.volume_law().eval(z);
+        let vb = vb0 + self.end_volume_m3;
         let (mb, tb) = (y[0], y[1]);
         let pb = mb * R_AIR * tb / vb;
         let rho_b = mb / vb;
-        // Net mass inflow and enthalpy terms of the bellows: Σ_in q (cp T_in − cv T) + Σ_out q R T.
+        // Net mass inflow (Eq. 2.10) and enthalpy inflow (Eq. 2.11) of the bellows.
         let mut mdot_b = 0.0;
         let mut h_b = 0.0;
-        let mut add_b = |q: f64, t_in: f64| {
+        let mut add_b = |q: f64, t_from: f64| {
             mdot_b += q;
-            h_b += if q > 0.0 {
-                q * (CP * t_in - CV * tb)
-            } else {
-                q * R_AIR * tb
-            };
+            h_b += enthalpy_in(q, t_from, tb, ta);
         };
         if p.leak_conductance > 0.0 {
             add_b(-p.leak_conductance * (pb - pa), ta);
@@ -418,7 +465,7 @@ impl<'a> RigOde<'a> {
             add_b(-g * (pb - pa), ta);
         }
         if let Some(tl) = &self.layout.tank {
-            let (vt, line) = self
+            let (vt, _) = self
                 .setup
                 .tank
                 .as_ref()
@@ -429,20 +476,17 @@ impl<'a> RigOde<'a> {
             let rho_t = mt / vtt;
             let mut mdot_t = 0.0;
             let mut h_t = 0.0;
-            let mut add_t = |q: f64, t_in: f64| {
+            let mut add_t = |q: f64, t_from: f64| {
                 mdot_t += q;
-                h_t += if q > 0.0 {
-                    q * (CP * t_in - CV * tt)
-                } else {
-                    q * R_AIR * tt
-                };
+                h_t += enthalpy_in(q, t_from, tt, ta);
             };
             match tl.pipe {
                 PipeLayout::Lumped { q } => {
+                    let pipe = self.line_pipe.as_ref().expect("lumped line has its law");
                     let flow = y[q];
                     let rho = 0.5 * (rho_b + rho_t);
-                    let loss = self.pipe_loss_pa(line, line.length_m, rho, flow);
-                    dy[q] = line.area_m2() / line.length_m * (pb - pt - loss);
+                    let laminar = pipe.laminar_pressure_drop(rho, flow, mu);
+                    dy[q] = pipe.flow_derivative(rho, pb - pt - laminar, flow, 0.0);
                     add_b(-flow, tt);
                     add_t(flow, tb);
                 }
@@ -462,22 +506,21 @@ impl<'a> RigOde<'a> {
                     };
                     let cell_t =
                         |pc: f64| ta * (1.0 + (GAMMA - 1.0) / GAMMA * (pc / self.p_ref - 1.0));
-                    let f = &self.faces;
+                    let faces = self.faces.as_ref().expect("distributed line has its faces");
                     // faces 0 and `cells` are half cells long (they end at the chambers)
                     let (mut pl, mut rl) = (pb, rho_b);
                     for j in 0..=cells {
                         let (pr, rr) = if j == cells { (pt, rho_t) } else { cell(j) };
-                        let (coef, quad, lam) = if j == 0 || j == cells {
-                            (f.coef_end, f.quad_end, f.lam_end)
+                        let face = if j == 0 || j == cells {
+                            &faces.end
                         } else {
-                            (f.coef_mid, f.quad_mid, f.lam_mid)
+                            &faces.mid
                         };
                         let flow = y[first_face + j];
-                        // Eq. 2.16 per face: ξ·len/L·½ρw|w| + 32 μ len w/d², w = q/(ρA)
                         let rho = 0.5 * (rl + rr);
-                        let w = flow * f.inv_area / rho;
-                        let loss = quad * rho * w * w.abs() + lam * w;
-                        dy[first_face + j] = coef * (pl - pr - loss);
+                        let laminar = face.laminar_pressure_drop(rho, flow, mu);
+                        dy[first_face + j] =
+                            face.flow_derivative(rho, pl - pr - laminar, flow, 0.0);
                         (pl, rl) = (pr, rr);
                     }
                     for i in 0..cells {
@@ -490,32 +533,22 @@ impl<'a> RigOde<'a> {
                 }
             }
             // tank energy (rigid: no p dV work)
-            let (qdot_t, wall_t) = heat_flow(
-                p.h_tank_w_per_k,
-                p.wall_tank.capacity_j_per_k,
-                p.wall_split,
-                tt,
-                ta,
-                if tl.wall_t { y[tl.mt + 2] } else { ta },
-            );
+            let tw_t = if tl.wall_t { y[tl.mt + 2] } else { ta };
+            let qdot_t = self.heat_tank.heat_loss_w(tt, tw_t, ta);
+            let udot_t = internal_energy_rate_w(h_t, qdot_t, pt, 0.0);
             dy[tl.mt] = mdot_t;
-            dy[tl.mt + 1] = (GAMMA - 1.0) / (R_AIR * mt) * (h_t - qdot_t);
+            dy[tl.mt + 1] = temperature_rate_k_per_s(CV, mt, tt, mdot_t, udot_t);
             if tl.wall_t {
-                dy[tl.mt + 2] = wall_t;
+                dy[tl.mt + 2] = self.heat_tank.wall_rate(tt, tw_t, ta);
             }
         }
-        let (qdot_b, wall_b) = heat_flow(
-            p.h_bellows_w_per_k,
-            p.wall_bellows.capacity_j_per_k,
-            p.wall_split,
-            tb,
-            ta,
-            if self.layout.wall_b { y[2] } else { ta },
-        );
+        let tw_b = if self.layout.wall_b { y[2] } else { ta };
+        let qdot_b = self.heat_bellows.heat_loss_w(tb, tw_b, ta);
+        let udot_b = internal_energy_rate_w(h_b, qdot_b, pb, dvb_dz * zd);
         dy[0] = mdot_b;
-        dy[1] = (GAMMA - 1.0) / (R_AIR * mb) * (h_b - qdot_b - pb * dvb);
+        dy[1] = temperature_rate_k_per_s(CV, mb, tb, mdot_b, udot_b);
         if self.layout.wall_b {
-            dy[2] = wall_b;
+            dy[2] = self.heat_bellows.wall_rate(tb, tw_b, ta);
         }
     }
 
@@ -531,20 +564,6 @@ impl<'a> RigOde<'a> {
             }
             None => (pb, f64::NAN, y[1], f64::NAN),
         }
-    }
-}
-
-/// Heat flow from gas to ambient (W) and the wall-temperature derivative (K/s): Newton
-/// exchange h(T − T_a) (Eq. 2.13) when the wall has no capacity, else the lumped wall of
-/// Eq. 2.14 with gas-side conductance h/κ and ambient-side h/(1 − κ).
-fn heat_flow(h: f64, cap: f64, kappa: f64, t: f64, ta: f64, tw: f64) -> (f64, f64) {
-    if cap > 0.0 {
-        let hi = h / kappa;
-        let ha = h / (1.0 - kappa);
-        let q = hi * (t - tw);
-        (q, (q - ha * (tw - ta)) / cap)
-    } else {
-        (h * (t - ta), 0.0)
     }
 }
 
@@ -573,7 +592,7 @@ fn integrate_into(
 ) -> Result<GasTrajectory, SimError> {
     let numerics = ode.numerics;
     let dt_lim = ode.dt_limit();
-    let samples = matches!(exc, Excitation::Samples { .. });
+    let samples = matches!(exc, Excitation::Samples { .. } | Excitation::Motion(_));
     let mut stepper = RkStepper::new(numerics.method, ode.dim());
     let mut out = GasTrajectory {
         time_s: Vec::with_capacity(out_times.len()),

@@ -13,6 +13,7 @@ mod protocol;
 pub use protocol::{Protocol, ProtocolOptions, TestPlan};
 
 use crate::dataset::{Dataset, DatasetError, Manifest, Record};
+use crate::model::air::MU_AIR;
 use crate::model::force::load_cell_force;
 use crate::model::predict::simulate_samples_gas;
 use crate::model::{Excitation, LineGeometry, Numerics, RigParameters, RigSetup, simulate_gas};
@@ -349,6 +350,7 @@ pub fn generate_sized(
                     )
                 }),
                 p0_gauge_pa: p0,
+                line_viscosity_pa_s: MU_AIR,
                 vent: plan.vent,
             };
             let (t, z) = plan.displacement(protocol);

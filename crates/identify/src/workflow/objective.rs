@@ -7,6 +7,7 @@
 use crate::dataset::{Assembly, Dataset, TestKind, TestSpec};
 use crate::mechanism::Mechanism;
 use crate::model::GasTrajectory;
+use crate::model::air::MU_AIR;
 use crate::model::predict::{finish_samples, finish_sine, simulate_samples_gas, simulate_sine_gas};
 use crate::model::{LineGeometry, Numerics, RigParameters, RigSetup};
 use crate::reduce::{TestReduction, estimate_noise, mean_variance};
@@ -401,6 +402,7 @@ pub fn setup_of(ds: &Dataset, spec: &TestSpec) -> RigSetup {
             }
         },
         p0_gauge_pa: spec.initial_pressure_gauge_pa,
+        line_viscosity_pa_s: MU_AIR,
         vent: None,
     }
 }

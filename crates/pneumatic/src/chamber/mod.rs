@@ -11,6 +11,7 @@
 //! M dT/dt)) and makes mass and energy linear invariants of the discretised circuit, so a closed
 //! circuit conserves its air mass to round-off.
 
+pub mod balance;
 pub mod geometry;
 pub mod heat_transfer;
 

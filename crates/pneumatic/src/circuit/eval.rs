@@ -5,6 +5,7 @@
 use pneumetro_dae::EvalError;
 
 use super::model::*;
+use crate::chamber::balance::{enthalpy_flow_w, internal_energy_rate_w};
 use crate::flow::discretised::{EndState, PipeScratch};
 use crate::regularise::is_positive;
 use crate::regularise::{reg_root, smooth_ramp, smooth_square, upwind_weight};
@@ -339,8 +340,8 @@ impl Circuit {
             let t_in_a = e.entry.entering(tb, ta, t_amb, q_abs, cp);
             ws.mass_in[e.a] -= q;
             ws.mass_in[e.b] += q;
-            ws.energy_in[e.a] -= q * cp * (w * ta + (1.0 - w) * t_in_a);
-            ws.energy_in[e.b] += q * cp * (w * t_in_b + (1.0 - w) * tb);
+            ws.energy_in[e.a] += enthalpy_flow_w(-q, 1.0 - w, t_in_a, ta, cp);
+            ws.energy_in[e.b] += enthalpy_flow_w(q, w, t_in_b, tb, cp);
             if let Some(acc) = &e.account {
                 f[acc.unknown] = account_rate(acc, acc.into_circuit_sign * q);
             }
@@ -360,7 +361,8 @@ impl Circuit {
             let qdot = c.heat.heat_loss_w(t, tw, t_amb);
             let work = ws.p[c.node] * dvdz * zdot;
             f[c.mass] = ws.mass_in[c.node];
-            f[c.energy] = ws.energy_in[c.node] - qdot - work;
+            f[c.energy] =
+                internal_energy_rate_w(ws.energy_in[c.node], qdot, ws.p[c.node], dvdz * zdot);
             if let Some(w) = c.wall {
                 f[w] = c.heat.wall_rate(t, tw, t_amb);
             }

@@ -54,6 +54,21 @@ impl IncompressiblePipe {
         self.loss_coefficient * q * q / (2.0 * density_kg_per_m3 * self.area_m2 * self.area_m2)
     }
 
+    /// Laminar (Poiseuille) pressure drop of the pipe at mass flow q, Δp = 32 μ L w/d² with
+    /// w = q/(ρA) and d = √(4A/π) the bore [Pa]. Not part of Eq. 2.16; a model that adds it to
+    /// the turbulent loss (`flow_derivative` with Δp minus this drop) keeps a finite loss
+    /// slope at zero flow without a regularisation width.
+    pub fn laminar_pressure_drop(
+        &self,
+        density_kg_per_m3: f64,
+        q_kg_per_s: f64,
+        dynamic_viscosity_pa_s: f64,
+    ) -> f64 {
+        let d2 = 4.0 * self.area_m2 / std::f64::consts::PI;
+        32.0 * dynamic_viscosity_pa_s * self.length_m * q_kg_per_s
+            / (density_kg_per_m3 * self.area_m2 * d2)
+    }
+
     /// Delay parameter α = ξ/(2ρAL) [1/kg] (Eq. 2.28): Eq. 2.16 reads dq/dt = α(q_alg² − q|q|).
     pub fn delay_parameter(&self, density_kg_per_m3: f64) -> f64 {
         self.loss_coefficient / (2.0 * density_kg_per_m3 * self.area_m2 * self.length_m)
@@ -87,6 +102,25 @@ mod tests {
         let lhs = pipe.flow_derivative(rho, dp, qd, 0.0);
         let rhs = alpha * (q * q - qd * qd);
         assert!((lhs - rhs).abs() < 1e-9 * rhs.abs());
+    }
+
+    /// Poiseuille: the laminar drop equals the Darcy loss with λ = 64/Re (Re = ρwd/μ),
+    /// Δp = (64/Re)(L/d)·½ρw², for the 15.5 mm, 10.25 m line of the chapter-3 bench.
+    #[test]
+    fn laminar_drop_is_poiseuille() {
+        let (d, len, rho, mu, w) = (0.0155, 10.25, 4.8, 1.81e-5, 0.05);
+        let area = std::f64::consts::PI * d * d / 4.0;
+        let pipe = IncompressiblePipe {
+            area_m2: area,
+            length_m: len,
+            loss_coefficient: 60.0,
+        };
+        let re = rho * w * d / mu;
+        let darcy = 64.0 / re * len / d * 0.5 * rho * w * w;
+        let q = rho * area * w;
+        let lam = pipe.laminar_pressure_drop(rho, q, mu);
+        assert!((lam / darcy - 1.0).abs() < 1e-12, "{lam} vs {darcy}");
+        assert!((pipe.laminar_pressure_drop(rho, -q, mu) + lam).abs() < 1e-15);
     }
 
     /// The 9 mm, ζ 1.5 orifice of Table 4.2 at the bellows pressure of the empty car (4.1 bar
