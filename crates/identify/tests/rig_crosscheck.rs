@@ -2,11 +2,11 @@
 //! chambers with Newton heat transfer, Eq. 2.13, and the lumped incompressible differential
 //! line, Eq. 2.16, integrated by the project's BDF at tight tolerances): on the bench protocol
 //! (quasi-static loop, displacement step, sine dwells at 1 and 10 Hz; bellows alone, short
-//! line, long line, long line with orifice) both simulations of the same parameters and the
-//! same displacement agree on the bellows and tank pressures and the force to 1e-4 of each
-//! channel's dynamic range. The fitted model adds a laminar (Poiseuille) term to the line
-//! loss, which model 3 does not have: the agreement is checked with that term off, and the
-//! size of its effect is printed.
+//! line, long line, long line with orifice; the step again with the lumped wall of Eq. 2.14)
+//! both simulations of the same parameters and the same displacement agree on the bellows and
+//! tank pressures and the force to 1e-4 of each channel's dynamic range. The fitted model
+//! adds a laminar (Poiseuille) term to the line loss, which model 3 does not have: the
+//! agreement is checked with that term off, and the size of its effect is printed and bounded.
 
 use pneumetro_identify::model::air::MU_AIR;
 use pneumetro_identify::model::pneumatic_rig::simulate_pneumatic;
@@ -24,6 +24,7 @@ const LAMINAR_EFFECT_BOUND: f64 = 1e-2;
 /// Length, m, inner diameter, m, and total loss coefficient of a line.
 type LineSize = (f64, f64, f64);
 
+#[derive(Clone)]
 struct Case {
     name: String,
     setup: RigSetup,
@@ -120,6 +121,18 @@ fn cases() -> Vec<(Case, RigParameters)> {
             ));
         }
     }
+    // The lumped wall of Eq. 2.14 (`wall_thermal_inertia`, capacities of §3.2.2) on the long
+    // line: the step, whose relaxation the wall shapes.
+    let (mut case, mut p) = out
+        .iter()
+        .find(|(c, _)| c.name == "step long")
+        .map(|(c, p)| (c.clone(), p.clone()))
+        .expect("step on the long line");
+    p.wall_bellows.capacity_j_per_k = 83.0;
+    p.wall_tank.capacity_j_per_k = 150.0;
+    p.wall_split = 0.4;
+    case.name = "step long, wall".into();
+    out.push((case, p));
     out
 }
 
