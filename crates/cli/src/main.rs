@@ -2,6 +2,7 @@
 //! subcommand lives in its own `cmd_*.rs` module.
 
 mod cmd_batch;
+mod cmd_frf;
 mod cmd_identify;
 mod cmd_merge;
 mod cmd_modes;
@@ -32,6 +33,7 @@ enum Command {
     Merge(cmd_merge::Args),
     Rig(cmd_rig::Args),
     Modes(cmd_modes::Args),
+    Frf(cmd_frf::Args),
     Identify(cmd_identify::Args),
     Synth(cmd_synth::Args),
     Perf(cmd_perf::Args),
@@ -47,6 +49,7 @@ fn main() -> ExitCode {
         Command::Merge(a) => cmd_merge::run(a, g),
         Command::Rig(a) => cmd_rig::run(a, g),
         Command::Modes(a) => cmd_modes::run(a, g),
+        Command::Frf(a) => cmd_frf::run(a, g),
         Command::Identify(a) => cmd_identify::run(a, g),
         Command::Synth(a) => cmd_synth::run(a, g),
         Command::Perf(a) => cmd_perf::run(a, g),

@@ -23,6 +23,7 @@ pub mod curve;
 pub mod dqq;
 pub mod equilibrium;
 mod error;
+pub mod frequency_response;
 pub mod leak;
 pub mod loading;
 pub mod modes;

@@ -71,6 +71,68 @@ fn submatrix(a: &DMatrix<f64>, rows: &[usize], cols: &[usize]) -> DMatrix<f64> {
     DMatrix::from_fn(rows.len(), cols.len(), |i, j| a[(rows[i], cols[j])])
 }
 
+/// Jacobians A = ∂F/∂y and E = ∂F/∂y' of `dae` at (y, y') by central differences, at t = 0,
+/// with the valves and bumpstops in the discrete modes of that state (the linearisation of
+/// [`modes`], shared with the frequency response of [`crate::frequency_response`]).
+pub fn jacobians<S: Secondary>(
+    dae: &VehicleDae<S>,
+    y0: &[f64],
+    yp0: &[f64],
+) -> Result<(DMatrix<f64>, DMatrix<f64>), ModesError> {
+    let model = &dae.vehicle().model;
+    let layout = *dae.layout();
+    let nc = model.nc();
+    let n = dae.dim();
+    let so = dae.secondary_offset();
+    let t = 0.0;
+    let mut ws = dae.workspace();
+    // discrete modes of the equilibrium
+    dae.ports(t, y0, &mut ws)
+        .map_err(|e| ModesError::Eval(e.to_string()))?;
+    {
+        let ports = PortState {
+            z: &ws.z,
+            zdot: &ws.zdot,
+            lever: &ws.lever,
+        };
+        dae.secondary()
+            .update_modes(&y0[so..], &ports, &mut ws.secondary);
+    }
+    let lambda = y0[layout.lambda..layout.lambda + nc].to_vec();
+    init_force_modes(model, &mut ws.data, t, &ws.inputs.clone(), &lambda);
+    // central-difference Jacobians
+    let mut a = DMatrix::zeros(n, n);
+    let mut e = DMatrix::zeros(n, n);
+    let (mut rp, mut rm) = (vec![0.0; n], vec![0.0; n]);
+    let mut y = y0.to_vec();
+    let mut yp = yp0.to_vec();
+    let eval = |y: &[f64], yp: &[f64], r: &mut [f64], ws: &mut _| {
+        dae.residual(t, y, yp, ws, r)
+            .map_err(|e| ModesError::Eval(e.to_string()))
+    };
+    for j in 0..n {
+        let h = 1e-6 * y0[j].abs().max(if j < so { 1e-2 } else { 1e-3 });
+        y[j] = y0[j] + h;
+        eval(&y, &yp, &mut rp, &mut ws)?;
+        y[j] = y0[j] - h;
+        eval(&y, &yp, &mut rm, &mut ws)?;
+        y[j] = y0[j];
+        for i in 0..n {
+            a[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
+        }
+        let h = 1e-6 * yp0[j].abs().max(1e-2);
+        yp[j] = yp0[j] + h;
+        eval(&y, &yp, &mut rp, &mut ws)?;
+        yp[j] = yp0[j] - h;
+        eval(&y, &yp, &mut rm, &mut ws)?;
+        yp[j] = yp0[j];
+        for i in 0..n {
+            e[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
+        }
+    }
+    Ok((a, e))
+}
+
 /// Modes of `dae` linearised about `eq` (valves and bumpstops in the modes of the equilibrium).
 pub fn modes<S: Secondary>(
     dae: &VehicleDae<S>,
@@ -80,54 +142,8 @@ pub fn modes<S: Secondary>(
     let model = &vehicle.model;
     let layout = *dae.layout();
     let (nv, nc) = (model.nv(), model.nc());
-    let n = dae.dim();
     let so = dae.secondary_offset();
-    let t = 0.0;
-    let mut ws = dae.workspace();
-    // discrete modes of the equilibrium
-    dae.ports(t, &eq.y, &mut ws)
-        .map_err(|e| ModesError::Eval(e.to_string()))?;
-    {
-        let ports = PortState {
-            z: &ws.z,
-            zdot: &ws.zdot,
-            lever: &ws.lever,
-        };
-        dae.secondary()
-            .update_modes(&eq.y[so..], &ports, &mut ws.secondary);
-    }
-    let lambda = eq.y[layout.lambda..layout.lambda + nc].to_vec();
-    init_force_modes(model, &mut ws.data, t, &ws.inputs.clone(), &lambda);
-    // central-difference Jacobians
-    let mut a = DMatrix::zeros(n, n);
-    let mut e = DMatrix::zeros(n, n);
-    let (mut rp, mut rm) = (vec![0.0; n], vec![0.0; n]);
-    let mut y = eq.y.clone();
-    let mut yp = eq.yp.clone();
-    let eval = |y: &[f64], yp: &[f64], r: &mut [f64], ws: &mut _| {
-        dae.residual(t, y, yp, ws, r)
-            .map_err(|e| ModesError::Eval(e.to_string()))
-    };
-    for j in 0..n {
-        let h = 1e-6 * eq.y[j].abs().max(if j < so { 1e-2 } else { 1e-3 });
-        y[j] = eq.y[j] + h;
-        eval(&y, &yp, &mut rp, &mut ws)?;
-        y[j] = eq.y[j] - h;
-        eval(&y, &yp, &mut rm, &mut ws)?;
-        y[j] = eq.y[j];
-        for i in 0..n {
-            a[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
-        }
-        let h = 1e-6 * eq.yp[j].abs().max(1e-2);
-        yp[j] = eq.yp[j] + h;
-        eval(&y, &yp, &mut rp, &mut ws)?;
-        yp[j] = eq.yp[j] - h;
-        eval(&y, &yp, &mut rm, &mut ws)?;
-        yp[j] = eq.yp[j];
-        for i in 0..n {
-            e[(i, j)] = (rp[i] - rm[i]) / (2.0 * h);
-        }
-    }
+    let (a, e) = jacobians(dae, &eq.y, &eq.yp)?;
     let qi: Vec<usize> = (layout.q..layout.q + nv).collect();
     let vi: Vec<usize> = (layout.v..layout.v + nv).collect();
     let mui: Vec<usize> = (layout.mu..layout.mu + nc).collect();
