@@ -54,11 +54,14 @@ pub struct Args {
     /// Frequencies (log-spaced)
     #[arg(long, default_value_t = 1500)]
     points: usize,
+    /// Factor on the irregularity amplitudes (default: the track file's, 1 without a file)
+    #[arg(long, value_name = "X")]
+    amplitude_scale: Option<f64>,
     /// Heat-transfer coefficient h_eq of every chamber, W/K (default: the circuit file's)
     #[arg(long, value_name = "H")]
     heat_transfer_w_per_k: Option<f64>,
     /// Also tabulate a_w against the orifice regularisation width (linearised orifice
-    /// damping) and against the tank volume (bounce frequency)
+    /// damping), the tank volume (bounce frequency) and the track amplitude
     #[arg(long)]
     sensitivity: bool,
 }
@@ -197,6 +200,13 @@ pub fn run(args: Args, g: &Global) -> Result<(), CliError> {
             amplitude_scale: 1.0,
         },
     };
+    let mut track = track;
+    if let Some(x) = args.amplitude_scale {
+        if !(x.is_finite() && x > 0.0) {
+            return Err(bad(format!("--amplitude-scale {x}: must be positive")));
+        }
+        track.amplitude_scale = x;
+    }
     let f = log_grid(args.f_min_hz, args.f_max_hz, args.points);
     let opts = LinearModelOptions {
         heat_transfer_w_per_k: args.heat_transfer_w_per_k,
@@ -362,6 +372,38 @@ pub fn run(args: Args, g: &Global) -> Result<(), CliError> {
         }
         md.push_str(&t.render());
         md.push_str("\n(bounce f_n and ζ of the last speed's equivalent linearisation)\n");
+        md.push_str("\n## Sensitivity to the track amplitude, orifices equivalent-linearised\n\n");
+        md.push_str(
+            "The equivalent orifice damping depends on the flow amplitude, so a_w is not \
+             proportional to the track amplitude (ORE B176 high = low × 1.635 in amplitude).\n\n",
+        );
+        let mut head = vec!["amplitude × [1]".to_string()];
+        for &v in &args.speed_m_per_s {
+            head.push(format!("a_w z centre at {v} m/s"));
+            head.push(format!("bounce ζ at {v} m/s"));
+        }
+        let mut t = Table::new(&head);
+        for scale in [0.5, 1.0, 1.635, 2.0, 3.0, 4.0] {
+            let tr = TrackSpectrum {
+                amplitude_scale: track.amplitude_scale * scale,
+                ..track
+            };
+            let mut row = vec![sig(scale, 4)];
+            for &v in &args.speed_m_per_s {
+                let eq =
+                    equivalent_linearisation(&spec, &opts, v, &f, &tr, &wk, FixedPoint::default())
+                        .map_err(failed)?;
+                row.push(sig(eq.prediction.aw_z_m_per_s2[0].1, 3));
+                row.push(
+                    eq.model
+                        .bounce_mode()
+                        .map(|b| sig(b.1, 3))
+                        .unwrap_or_default(),
+                );
+            }
+            t.row(&row);
+        }
+        md.push_str(&t.render());
     }
     if !g.quiet || args.out.is_none() {
         print!("{md}");
