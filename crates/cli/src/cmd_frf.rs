@@ -213,6 +213,12 @@ pub fn run(args: Args, g: &Global) -> Result<(), CliError> {
         ..Default::default()
     };
     let car = CarLinearModel::build(&spec, &opts).map_err(failed)?;
+    if car.sensors.is_empty() {
+        return Err(bad(format!(
+            "{}: the vehicle has no [[sensor]] (floor points for the accelerations)",
+            args.vehicle.display()
+        )));
+    }
     let mut plain = Vec::new();
     let mut equivalent: Vec<(Case, EquivalentLinearisation)> = Vec::new();
     for &v in &args.speed_m_per_s {
@@ -250,6 +256,7 @@ pub fn run(args: Args, g: &Global) -> Result<(), CliError> {
         "bounce ζ".into(),
     ];
     head.extend(sensor_names.iter().map(|n| format!("a_w z {n} [m/s²]")));
+    head.push(format!("RMS z {} unweighted [m/s²]", sensor_names[0]));
     head.push("σ_q orifice [g/s]".into());
     let mut t = Table::new(&head);
     let dp_of = |m: &BTreeMap<String, f64>| {
@@ -267,11 +274,20 @@ pub fn run(args: Args, g: &Global) -> Result<(), CliError> {
         }
     };
     let flow = |p: &PsdPrediction| {
-        p.orifice_flow_rms_kg_per_s
+        let q: Vec<f64> = p
+            .orifice_flow_rms_kg_per_s
             .iter()
-            .map(|(_, q)| *q)
-            .fold(0.0, f64::max)
-            * 1e3
+            .map(|(_, q)| 1e3 * q)
+            .collect();
+        let lo = q.iter().copied().fold(f64::INFINITY, f64::min);
+        let hi = q.iter().copied().fold(0.0, f64::max);
+        if q.is_empty() {
+            "–".to_string()
+        } else if hi / lo < 1.01 {
+            sig(lo, 3)
+        } else {
+            format!("{}–{}", sig(lo, 3), sig(hi, 3))
+        }
     };
     let file_dp: BTreeMap<String, f64> = car
         .orifices
@@ -287,7 +303,8 @@ pub fn run(args: Args, g: &Global) -> Result<(), CliError> {
             c.bounce.map(|b| sig(b.1, 3)).unwrap_or_default(),
         ];
         row.extend(aw_cells(&c.prediction));
-        row.push(sig(flow(&c.prediction), 3));
+        row.push(sig(c.prediction.rms_z_m_per_s2[0].1, 3));
+        row.push(flow(&c.prediction));
         t.row(&row);
         let mut row = vec![
             sig(ce.speed, 3),
@@ -301,7 +318,8 @@ pub fn run(args: Args, g: &Global) -> Result<(), CliError> {
             ce.bounce.map(|b| sig(b.1, 3)).unwrap_or_default(),
         ];
         row.extend(aw_cells(&ce.prediction));
-        row.push(sig(flow(&ce.prediction), 3));
+        row.push(sig(ce.prediction.rms_z_m_per_s2[0].1, 3));
+        row.push(flow(&ce.prediction));
         t.row(&row);
     }
     md.push_str("## Predicted weighted RMS\n\n");
