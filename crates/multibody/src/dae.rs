@@ -1,6 +1,9 @@
 //! A purely mechanical model as a [`Dae`]: y = (q, v, μ, λ), constant model inputs.
 
-use crate::algorithms::{force_element_roots, forward_kinematics, handle_force_events};
+use crate::algorithms::{
+    ModeSwitch, consistent_accelerations, force_element_roots, forward_kinematics,
+    handle_force_switches,
+};
 use crate::data::Data;
 use crate::mechanics::{MechanicsLayout, mechanics_full_residual, mechanics_pattern};
 use crate::model::Model;
@@ -82,21 +85,45 @@ impl Dae for MultibodyDae {
         forward_kinematics(&self.model, ws, t, q, v);
         force_element_roots(&self.model, ws, t, &self.inputs, l, g);
     }
+    fn root_names(&self) -> Vec<String> {
+        let mut names = vec![String::new(); self.model.n_roots()];
+        for (k, f) in self.model.forces().iter().enumerate() {
+            let r0 = self.model.force_offsets(k).1;
+            for j in 0..f.num_roots() {
+                names[r0 + j] = format!("{}.g[{j}]", f.name());
+            }
+        }
+        names
+    }
     fn handle_event(
         &self,
         t: f64,
         y: &mut [f64],
-        _yp: &mut [f64],
+        yp: &mut [f64],
         fired: &[i8],
         ws: &mut Data,
     ) -> Result<EventAction, EvalError> {
         let (q, v, _, l) = self.layout.split(&self.model, y);
         forward_kinematics(&self.model, ws, t, q, v);
-        let changed = handle_force_events(&self.model, ws, t, &self.inputs, l, fired);
-        Ok(if changed {
-            EventAction::Restart
-        } else {
-            EventAction::Continue
-        })
+        Ok(
+            match handle_force_switches(&self.model, ws, t, &self.inputs, l, fired) {
+                ModeSwitch::None => EventAction::Continue,
+                // an undamped stop touching or leaving at its clearance: zero force at the
+                // root, the residual is continuous (thesis §4.1.2)
+                ModeSwitch::Continuous => EventAction::ContinueSwitched,
+                // the force jumps (contact damping): v' and λ from the acceleration-level
+                // system in the new mode (the solver's initialisation cannot treat the
+                // index-2 multipliers)
+                ModeSwitch::Discontinuous => {
+                    consistent_accelerations(&self.model, ws, t, y, yp, &self.layout, &self.inputs)
+                        .map_err(|e| {
+                            EvalError::Fatal(format!(
+                                "re-initialisation after a force-element switch at t = {t} s: {e}"
+                            ))
+                        })?;
+                    EventAction::RestartConsistent
+                }
+            },
+        )
     }
 }

@@ -101,6 +101,29 @@ fn levelling_and_safety_valves_with_events() {
     }
     // Four dead-band crossings for the levelling valve, two for the safety valve.
     assert!(h.stats.events >= 6, "{} events", h.stats.events);
+    // Each valve opens at the zero of its characteristic (Fig. 2.22): every switch keeps the
+    // integrator's history, none re-initialises (and none fails to).
+    let s = &h.stats;
+    println!("{s}");
+    assert_eq!(s.continuous_switches, s.events, "{s}");
+    assert_eq!((s.restarts, s.event_ic_failures), (0, 0), "{s}");
+    // Per zone, the lever history 0 → +10 → 0 → −16 → 0 mm crosses each edge twice: the
+    // supply edge +3 mm, the exhaust edge −3 mm and the safety valve's −14 mm.
+    let names = run_root_names();
+    assert_eq!(names.len(), s.root_firings.len());
+    for (name, &n) in names.iter().zip(&s.root_firings) {
+        assert_eq!(n, 2, "{name}: {n} firings");
+    }
+}
+
+fn run_root_names() -> Vec<String> {
+    use pneumetro_dae::Dae;
+    let c = Arc::new(
+        Circuit::from_toml_str(&LEVELLED.replace("SWITCHING", "events"), "levelled.toml").unwrap(),
+    );
+    let names = RigSystem::new(Plant::circuit(c), Motion::Hold, vec![]).root_names();
+    assert!(names.iter().any(|n| n.starts_with("sv")), "{names:?}");
+    names
 }
 
 /// The smooth characteristic (no events) gives the same air consumption.

@@ -42,9 +42,12 @@ fn main() {
     let study = CosimStudy::new(&spec, &sc).expect("standing car");
     let reference = study.monolithic(1e-8).expect("reference run");
     println!(
-        "reference: monolithic rtol 1e-8, wall {:.2} s, {} steps; ΔQ/Q max {:.4}, roll max {:.3} mrad, air injected {:.3e} kg",
+        "reference: monolithic rtol 1e-8, wall {:.2} s, {} steps, {} events ({} continuous, {} failed re-initialisations); ΔQ/Q max {:.4}, roll max {:.3} mrad, air injected {:.3e} kg",
         reference.wall_time_s,
         reference.steps,
+        reference.events,
+        reference.continuous_switches,
+        reference.event_ic_failures,
         reference.trajectory.dqq_max(),
         reference.trajectory.roll_max_rad() * 1e3,
         reference
@@ -111,12 +114,15 @@ fn main() {
             &r,
         );
         println!(
-            "{:<34} mechanics {} steps, {} Jacobians; pneumatics {} steps, {} Jacobians",
+            "{:<34} mechanics {} steps, {} Jacobians; pneumatics {} steps, {} Jacobians, {} events ({} continuous, {} failed re-initialisations)",
             "",
             stats.mechanics.steps,
             stats.mechanics.jacobian_evals,
             stats.pneumatics.steps,
-            stats.pneumatics.jacobian_evals
+            stats.pneumatics.jacobian_evals,
+            stats.pneumatics.events,
+            stats.pneumatics.continuous_switches,
+            stats.pneumatics.event_ic_failures
         );
     }
 }

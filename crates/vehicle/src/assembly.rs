@@ -10,7 +10,8 @@ use pneumetro_multibody::mechanics::{
     MechanicsLayout, mechanics_kinematics, mechanics_pattern, mechanics_residual,
 };
 use pneumetro_multibody::{
-    BodyId, Data, force_element_roots, forward_kinematics, handle_force_events,
+    BodyId, Data, ModeSwitch, consistent_accelerations, force_element_roots, forward_kinematics,
+    handle_force_switches,
 };
 
 /// Mutable per-run data of a [`VehicleDae`].
@@ -293,7 +294,7 @@ impl<S: Secondary> Dae for VehicleDae<S> {
         &self,
         t: f64,
         y: &mut [f64],
-        _yp: &mut [f64],
+        yp: &mut [f64],
         fired: &[i8],
         ws: &mut Self::Workspace,
     ) -> Result<EventAction, EvalError> {
@@ -301,14 +302,37 @@ impl<S: Secondary> Dae for VehicleDae<S> {
         let (q, v, _, lambda) = self.layout.split(model, y);
         forward_kinematics(model, &mut ws.data, t, q, v);
         let (fm, fs) = fired.split_at(self.n_mech_roots);
-        let a = handle_force_events(model, &mut ws.data, t, &ws.inputs, lambda, fm);
-        let b = self.secondary.handle_roots(fs, &mut ws.secondary);
+        let mech = handle_force_switches(model, &mut ws.data, t, &ws.inputs, lambda, fm);
+        let valves = self.secondary.handle_roots(fs, &mut ws.secondary);
         let continuous =
             self.secondary.switches_are_continuous() && !self.restart_on_continuous_switches;
-        Ok(match (a, b) {
-            (false, false) => EventAction::Continue,
-            // a valve opening or closing at zero flow: y, y' stay consistent
-            (false, true) if continuous => EventAction::ContinueSwitched,
+        Ok(match (mech, valves) {
+            (ModeSwitch::None, false) => EventAction::Continue,
+            // a valve opening or closing at zero flow (thesis §2.4, Fig. 2.22) and/or an
+            // undamped bumpstop touching or leaving at its clearance with zero force (§4.1.2):
+            // the residual is continuous, y and y' stay consistent
+            (ModeSwitch::Continuous, false) => EventAction::ContinueSwitched,
+            (ModeSwitch::None | ModeSwitch::Continuous, true) if continuous => {
+                EventAction::ContinueSwitched
+            }
+            // a damped bumpstop: its force jumps by d |δ̇|, the accelerations and the
+            // multipliers with it. The pneumatic rows see z, ż and the levers only, which are
+            // continuous: their y, y' stay consistent (valve switches at zero flow), and the
+            // mechanics are re-initialised at the air-spring forces of the state.
+            (ModeSwitch::Discontinuous, b) if !b || continuous => {
+                self.ports(t, y, ws)?;
+                consistent_accelerations(model, &mut ws.data, t, y, yp, &self.layout, &ws.inputs)
+                    .map_err(|e| {
+                    EvalError::Fatal(format!(
+                        "{}: re-initialisation after a bumpstop switch at t = {t} s: {e}",
+                        self.vehicle.file
+                    ))
+                })?;
+                EventAction::RestartConsistent
+            }
+            // valve switches restarted on request (`set_restart_on_continuous_switches`), or a
+            // secondary system whose switches are not continuous: the solver's consistent
+            // re-initialisation
             _ => EventAction::Restart,
         })
     }

@@ -30,6 +30,8 @@ fn cosimulation_converges_to_the_monolithic_solution_as_the_exchange_shrinks() {
     };
     let study = CosimStudy::new(&spec, &sc).unwrap();
     let reference = study.monolithic(1e-7).unwrap();
+    assert!(reference.continuous_switches > 0);
+    assert_eq!(reference.event_ic_failures, 0);
     let run = |h: f64| {
         let opts = CosimOptions {
             exchange_interval_s: h,
@@ -37,6 +39,13 @@ fn cosimulation_converges_to_the_monolithic_solution_as_the_exchange_shrinks() {
             rtol: 1e-6,
         };
         let (r, stats) = study.cosimulated(&opts).unwrap();
+        // the levelling valves switch in the pneumatic part at zero flow (Fig. 2.22): every
+        // switch keeps the history, none re-initialises
+        let p = &stats.pneumatics;
+        println!("pneumatics: {p}");
+        assert!(p.continuous_switches > 0, "{p}");
+        assert_eq!((p.restarts, p.event_ic_failures), (0, 0), "{p}");
+        assert_eq!(r.event_ic_failures, 0);
         let d = deviation(&r.trajectory, &reference.trajectory);
         println!(
             "H = {:.0e} s: ΔQ/Q {:.2e}, roll {:.2e} rad, pressure {:.2e} Pa, air {:.2e} kg; {} exchanges, wall {:.2} s",

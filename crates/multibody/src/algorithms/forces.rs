@@ -79,6 +79,19 @@ pub fn force_element_roots(
     }
 }
 
+/// What the modes of the force elements did at an event.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum ModeSwitch {
+    /// No mode changed.
+    None,
+    /// Modes changed, all of elements whose force is continuous across their switches
+    /// ([`crate::forces::ForceElement::switches_are_continuous`]): y, y' stay consistent.
+    Continuous,
+    /// A mode changed whose force jumps: the accelerations and multipliers must be
+    /// re-initialised.
+    Discontinuous,
+}
+
 /// Passes fired roots to their elements; returns whether any mode changed.
 pub fn handle_force_events(
     model: &Model,
@@ -88,7 +101,20 @@ pub fn handle_force_events(
     lambda: &[f64],
     fired: &[i8],
 ) -> bool {
-    let mut changed = false;
+    handle_force_switches(model, data, t, inputs, lambda, fired) != ModeSwitch::None
+}
+
+/// Passes fired roots to their elements; returns whether modes changed and whether the
+/// forces stay continuous across the changes.
+pub fn handle_force_switches(
+    model: &Model,
+    data: &mut Data,
+    t: f64,
+    inputs: &[f64],
+    lambda: &[f64],
+    fired: &[i8],
+) -> ModeSwitch {
+    let mut switch = ModeSwitch::None;
     for (k, f) in model.forces.iter().enumerate() {
         let (m0, r0, _) = model.force_offsets(k);
         let (nm, nr) = (f.num_modes(), f.num_roots());
@@ -106,11 +132,15 @@ pub fn handle_force_events(
             modes: &data.modes[m0..m0 + nm],
         };
         if f.handle_event(&ctx, &fired[r0..r0 + nr], &mut modes[..nm]) {
-            changed = true;
             data.modes[m0..m0 + nm].copy_from_slice(&modes[..nm]);
+            switch = if f.switches_are_continuous() && switch != ModeSwitch::Discontinuous {
+                ModeSwitch::Continuous
+            } else {
+                ModeSwitch::Discontinuous
+            };
         }
     }
-    changed
+    switch
 }
 
 /// Logged outputs of every element into `data.outputs`.

@@ -176,6 +176,14 @@ impl ForceElement for Bumpstop {
         }
         modes[0] != old
     }
+    /// The switched law's spring term k (δ ∓ c) is zero at the clearance where the roots fire
+    /// (the stop touches or leaves with zero force, thesis §4.1.2), so without contact damping
+    /// the force, and with it the residual, is continuous across the switch (C⁰, the stiffness
+    /// jumps from 0 to k). The damping term d δ̇ is not zero there (δ̇ ≠ 0 at a crossing): with
+    /// d > 0 the force jumps by d |δ̇| and the accelerations with it.
+    fn switches_are_continuous(&self) -> bool {
+        self.damping_n_s_per_m == 0.0
+    }
     fn output_names(&self) -> Vec<String> {
         vec!["displacement_m".into(), "force_n".into()]
     }

@@ -146,6 +146,14 @@ pub trait ForceElement: Send + Sync + std::fmt::Debug {
         false
     }
 
+    /// Whether every mode switch of the element leaves its force continuous at the root (the
+    /// switched term vanishes there, e.g. an undamped stop touching at its clearance), so that
+    /// the integrator may keep its history across the event (`EventAction::ContinueSwitched`).
+    /// Default `false`: a switch makes the accelerations jump and the state is re-initialised.
+    fn switches_are_continuous(&self) -> bool {
+        false
+    }
+
     /// Names of the logged outputs (with units).
     fn output_names(&self) -> Vec<String> {
         Vec::new()

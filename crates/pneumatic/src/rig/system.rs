@@ -426,6 +426,17 @@ impl Dae for RigSystem {
         }
     }
 
+    fn root_names(&self) -> Vec<String> {
+        match &self.plant {
+            Plant::Circuit { circuit, .. } => circuit
+                .root_info()
+                .into_iter()
+                .map(|r| format!("{} ({})", r.element, r.description))
+                .collect(),
+            _ => Vec::new(),
+        }
+    }
+
     fn handle_event(
         &self,
         _t: f64,
@@ -434,10 +445,17 @@ impl Dae for RigSystem {
         fired: &[i8],
         ws: &mut RigWorkspace,
     ) -> Result<EventAction, EvalError> {
+        // Every switching zone of a circuit opens a valve at the edge of its characteristic,
+        // where the tabulated flow is zero: the dead-band edge of a levelling valve, the engage
+        // point of a safety valve, the set point of a differential valve, the cracking
+        // pressure of a check valve (thesis §2.4, Fig. 2.22). The switched flow vanishes at
+        // the root, so the mass and energy rows are continuous across the switch (C⁰, their
+        // slope in the lever or Δp jumps) and y, y' stay consistent: the integrator keeps
+        // its history. The extensions have no modes.
         if let Plant::Circuit { circuit, .. } = &self.plant
             && circuit.handle_roots(fired, ws.circuit.as_mut().expect("circuit workspace"))
         {
-            return Ok(EventAction::Restart);
+            return Ok(EventAction::ContinueSwitched);
         }
         Ok(EventAction::Continue)
     }

@@ -8,7 +8,10 @@ use crate::VehicleDae;
 use crate::secondary::{PortState, Secondary, SecondaryColumn};
 use pneumetro_dae::{Dae, EvalError, EventAction, Pattern, PatternBuilder, VarKind};
 use pneumetro_multibody::mechanics::{mechanics_kinematics, mechanics_pattern, mechanics_residual};
-use pneumetro_multibody::{Data, force_element_roots, forward_kinematics, handle_force_events};
+use pneumetro_multibody::{
+    Data, ModeSwitch, consistent_accelerations, force_element_roots, forward_kinematics,
+    handle_force_switches,
+};
 
 /// How the pneumatic subsystem sees the kinematics between two exchanges.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
@@ -114,22 +117,41 @@ impl<S: Secondary> Dae for MechanicsPart<'_, S> {
         forward_kinematics(model, &mut ws.data, t, q, v);
         force_element_roots(model, &ws.data, t, &ws.inputs, lambda, g);
     }
+    fn root_names(&self) -> Vec<String> {
+        let mut names = self.dae.root_names();
+        names.truncate(self.num_roots());
+        names
+    }
     fn handle_event(
         &self,
         t: f64,
         y: &mut [f64],
-        _yp: &mut [f64],
+        yp: &mut [f64],
         fired: &[i8],
         ws: &mut Self::Workspace,
     ) -> Result<EventAction, EvalError> {
         let model = &self.dae.vehicle().model;
-        let (q, v, _, lambda) = self.dae.layout().split(model, y);
+        let layout = self.dae.layout();
+        let (q, v, _, lambda) = layout.split(model, y);
         forward_kinematics(model, &mut ws.data, t, q, v);
         Ok(
-            if handle_force_events(model, &mut ws.data, t, &ws.inputs, lambda, fired) {
-                EventAction::Restart
-            } else {
-                EventAction::Continue
+            match handle_force_switches(model, &mut ws.data, t, &ws.inputs, lambda, fired) {
+                ModeSwitch::None => EventAction::Continue,
+                // an undamped bumpstop touching or leaving at its clearance: zero force at
+                // the root (thesis §4.1.2), the residual is continuous
+                ModeSwitch::Continuous => EventAction::ContinueSwitched,
+                // a damped bumpstop: the force jumps by d |δ̇|; v' and λ from the
+                // acceleration-level system at the held bellows forces (the solver's
+                // initialisation cannot treat the index-2 multipliers)
+                ModeSwitch::Discontinuous => {
+                    consistent_accelerations(model, &mut ws.data, t, y, yp, layout, &ws.inputs)
+                        .map_err(|e| {
+                            EvalError::Fatal(format!(
+                                "mechanics: re-initialisation after a bumpstop switch at t = {t} s: {e}"
+                            ))
+                        })?;
+                    EventAction::RestartConsistent
+                }
             },
         )
     }
@@ -272,6 +294,9 @@ impl<S: Secondary> Dae for PneumaticPart<'_, S> {
         let (ports, secondary) = self.ports_at(t, ws);
         self.dae.secondary().roots(y, &ports, secondary, g);
     }
+    fn root_names(&self) -> Vec<String> {
+        self.dae.secondary().root_names()
+    }
     fn handle_event(
         &self,
         _t: f64,
@@ -280,12 +305,16 @@ impl<S: Secondary> Dae for PneumaticPart<'_, S> {
         fired: &[i8],
         ws: &mut Self::Workspace,
     ) -> Result<EventAction, EvalError> {
-        Ok(
-            if self.dae.secondary().handle_roots(fired, &mut ws.secondary) {
-                EventAction::Restart
-            } else {
-                EventAction::Continue
-            },
-        )
+        let secondary = self.dae.secondary();
+        Ok(if !secondary.handle_roots(fired, &mut ws.secondary) {
+            EventAction::Continue
+        } else if secondary.switches_are_continuous() {
+            // valves opening or closing at zero flow (thesis §2.4, Fig. 2.22): the residual
+            // is continuous at the root, the history is kept
+            EventAction::ContinueSwitched
+        } else {
+            // no index-2 unknowns here: the solver's initialisation applies
+            EventAction::Restart
+        })
     }
 }

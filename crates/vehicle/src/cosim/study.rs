@@ -122,6 +122,13 @@ pub struct StudyRun {
     pub steps: u64,
     /// Residual evaluations (both subsystems, Jacobian columns included).
     pub residual_evals: u64,
+    /// Events handled (both subsystems).
+    pub events: u64,
+    /// Of those, mode switches that kept the BDF history (`EventAction::ContinueSwitched`).
+    pub continuous_switches: u64,
+    /// Restarts after events whose consistent re-initialisation failed
+    /// (`SolverStats::event_ic_failures`, both subsystems).
+    pub event_ic_failures: u64,
 }
 
 /// Reads the compared quantities from a state of the monolithic layout.
@@ -301,6 +308,9 @@ impl CosimStudy {
             wall_time_s: start.elapsed().as_secs_f64(),
             steps: stats.steps,
             residual_evals: stats.residual_evals + stats.jacobian_residual_evals,
+            events: stats.events,
+            continuous_switches: stats.continuous_switches,
+            event_ic_failures: stats.event_ic_failures,
         })
     }
 
@@ -347,6 +357,9 @@ impl CosimStudy {
                     + m.jacobian_residual_evals
                     + p.residual_evals
                     + p.jacobian_residual_evals,
+                events: m.events + p.events,
+                continuous_switches: m.continuous_switches + p.continuous_switches,
+                event_ic_failures: m.event_ic_failures + p.event_ic_failures,
             },
             stats,
         ))
