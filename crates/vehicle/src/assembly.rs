@@ -123,10 +123,12 @@ impl<S: Secondary> VehicleDae<S> {
         }
     }
 
-    /// Restart the integrator (order 1, consistent re-initialisation) also after the mode
-    /// switches that leave the residual continuous (valve zones of a pneumatic circuit, see
-    /// [`Secondary::switches_are_continuous`]), as before `EventAction::ContinueSwitched`
-    /// existed: for back-to-back comparisons. Default `false`.
+    /// Restart the integrator at order 1 also after the mode switches that leave the residual
+    /// continuous (valve zones of a pneumatic circuit, see
+    /// [`Secondary::switches_are_continuous`], undamped switched bumpstops), from the state
+    /// at the event, which is consistent (`EventAction::RestartConsistent`), as before
+    /// `EventAction::ContinueSwitched` existed: for back-to-back comparisons of the cost of
+    /// losing the history. Default `false`.
     pub fn set_restart_on_continuous_switches(&mut self, restart: bool) {
         self.restart_on_continuous_switches = restart;
     }
@@ -304,17 +306,22 @@ impl<S: Secondary> Dae for VehicleDae<S> {
         let (fm, fs) = fired.split_at(self.n_mech_roots);
         let mech = handle_force_switches(model, &mut ws.data, t, &ws.inputs, lambda, fm);
         let valves = self.secondary.handle_roots(fs, &mut ws.secondary);
-        let continuous =
-            self.secondary.switches_are_continuous() && !self.restart_on_continuous_switches;
+        let continuous = self.secondary.switches_are_continuous();
+        // after a continuous switch y, y' are consistent: the history is kept, or on request
+        // the BDF restarts at order 1 from them (the cost of a restart per switch, for
+        // comparisons)
+        let keep = if self.restart_on_continuous_switches {
+            EventAction::RestartConsistent
+        } else {
+            EventAction::ContinueSwitched
+        };
         Ok(match (mech, valves) {
             (ModeSwitch::None, false) => EventAction::Continue,
             // a valve opening or closing at zero flow (thesis §2.4, Fig. 2.22) and/or an
             // undamped bumpstop touching or leaving at its clearance with zero force (§4.1.2):
             // the residual is continuous, y and y' stay consistent
-            (ModeSwitch::Continuous, false) => EventAction::ContinueSwitched,
-            (ModeSwitch::None | ModeSwitch::Continuous, true) if continuous => {
-                EventAction::ContinueSwitched
-            }
+            (ModeSwitch::Continuous, false) => keep,
+            (ModeSwitch::None | ModeSwitch::Continuous, true) if continuous => keep,
             // a damped bumpstop: its force jumps by d |δ̇|, the accelerations and the
             // multipliers with it. The pneumatic rows see z, ż and the levers only, which are
             // continuous: their y, y' stay consistent (valve switches at zero flow), and the
@@ -330,9 +337,10 @@ impl<S: Secondary> Dae for VehicleDae<S> {
                 })?;
                 EventAction::RestartConsistent
             }
-            // valve switches restarted on request (`set_restart_on_continuous_switches`), or a
-            // secondary system whose switches are not continuous: the solver's consistent
-            // re-initialisation
+            // a secondary system whose switches are not continuous (none of this crate's): the
+            // solver's consistent re-initialisation, which cannot treat the index-2 mechanics
+            // (counted in `SolverStats::event_ic_failures`, an error with
+            // `SolverOptions::fail_on_event_ic_failure`)
             _ => EventAction::Restart,
         })
     }
