@@ -59,8 +59,11 @@ pub struct FloorRecorder {
 }
 
 impl FloorRecorder {
-    /// For the sensors of `setup`.
+    /// For the sensors of `setup`, with room for every sample of its run (t = 0 and each
+    /// output time), so that recording never reallocates.
     pub fn new(setup: &TrackRunSetup) -> Self {
+        let sc = setup.scenario();
+        let samples = (sc.t_end_s / sc.output_interval_s).round().max(1.0) as usize + 1;
         let mut columns = Vec::new();
         let mut series = Vec::new();
         for s in &setup.dae().vehicle().sensors {
@@ -69,7 +72,7 @@ impl FloorRecorder {
                 columns.push([x, y, z]);
                 series.push(FloorSeries {
                     name: s.name.clone(),
-                    ..Default::default()
+                    xyz_m_per_s2: std::array::from_fn(|_| Vec::with_capacity(samples)),
                 });
             }
         }

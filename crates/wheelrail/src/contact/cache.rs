@@ -1,6 +1,9 @@
-//! Memo of the rail offsets and table lookups of one wheelset, shared by its contact
-//! constraint and its creep-force element: within one residual both evaluate the same state,
-//! so the second asks for exactly the inputs the first computed and reuses the result.
+//! Memo of the rail offsets, table lookups and creep forces of one wheelset, shared by its
+//! contact constraint and its creep-force element: within one residual both evaluate the same
+//! state, so the second asks for exactly the inputs the first computed and reuses the result.
+//! The creep forces of each zone are kept with their inputs too: a finite-difference Jacobian
+//! column that moves another body (carbody, bogie, pneumatic state) leaves this wheelset's
+//! contact inputs bit for bit the same, and FASTSIM is the costliest part of the contact.
 //!
 //! Entries are keyed on the bit patterns of the inputs, so a hit returns bit for bit what the
 //! computation would give (results never depend on the order or the number of evaluations).
@@ -8,6 +11,8 @@
 //! thread evaluating the same model) simply computes. Nothing allocates.
 
 use super::evaluate::SideContact;
+use crate::creep::{CreepForces, CreepInput};
+use crate::geometry::MAX_ZONES;
 use pneumetro_track::RailPairOffsets;
 use std::sync::Mutex;
 
@@ -20,6 +25,33 @@ struct Entry {
     /// (y', φ', half gauge widening) of `sides` (rail-pair frame).
     sides_key: Option<[u64; 3]>,
     sides: [SideContact; 2],
+    /// Per wheel and zone: the bits of the last creep input and its forces.
+    creep: [[Option<CreepMemo>; MAX_ZONES]; 2],
+}
+
+/// Number of values of a [`CreepInput`].
+const CREEP_KEY_LEN: usize = 12;
+
+/// The bits of a creep input and its forces.
+type CreepMemo = ([u64; CREEP_KEY_LEN], CreepForces);
+
+/// The bit patterns of every field of `i`.
+fn creep_key(i: &CreepInput) -> [u64; CREEP_KEY_LEN] {
+    [
+        i.a_m,
+        i.b_m,
+        i.normal_force_n,
+        i.xi,
+        i.eta,
+        i.spin_per_m,
+        i.friction,
+        i.shear_modulus_pa,
+        i.kalker.c11,
+        i.kalker.c22,
+        i.kalker.c23,
+        i.kalker.c33,
+    ]
+    .map(f64::to_bits)
 }
 
 /// Shared memo of one wheelset (see the module documentation).
@@ -72,5 +104,28 @@ impl ContactCache {
             e.sides = sides;
         }
         sides
+    }
+
+    /// Creep forces of zone `zone` of wheel `side` (0 left, 1 right) for `input`: the memo if
+    /// it holds this input, otherwise `compute()`.
+    pub(crate) fn creep(
+        &self,
+        side: usize,
+        zone: usize,
+        input: &CreepInput,
+        compute: impl FnOnce() -> CreepForces,
+    ) -> CreepForces {
+        let key = creep_key(input);
+        if let Ok(e) = self.entry.try_lock()
+            && let Some((k, f)) = e.creep[side][zone]
+            && k == key
+        {
+            return f;
+        }
+        let forces = compute();
+        if let Ok(mut e) = self.entry.try_lock() {
+            e.creep[side][zone] = Some((key, forces));
+        }
+        forces
     }
 }

@@ -3,7 +3,7 @@
 
 use super::cache::ContactCache;
 use super::model::{NormalContact, WheelsetContactModel};
-use crate::creep::{CreepForces, CreepInput};
+use crate::creep::{CreepForces, CreepInput, CreepLaw};
 use crate::geometry::{MAX_ZONES, SideLookup};
 use pneumetro_multibody::spatial::{Mat3, Vec3};
 use pneumetro_track::{RailOffset, RailPairOffsets};
@@ -445,7 +445,7 @@ impl WheelsetContactModel {
                     let eta = v_point.dot(&t2) / v_ref;
                     let spin = kin.omega.dot(&normal) / v_ref;
                     let (a, b) = cp.hertz().semi_axes(normal_n);
-                    let creep = self.settings.creep_law.forces(&CreepInput {
+                    let input = CreepInput {
                         a_m: a,
                         b_m: b,
                         normal_force_n: normal_n,
@@ -455,7 +455,15 @@ impl WheelsetContactModel {
                         friction: self.settings.friction,
                         shear_modulus_pa: m.shear_modulus_pa,
                         kalker: cp.kalker(),
-                    });
+                    };
+                    let law = &self.settings.creep_law;
+                    let creep = match cache {
+                        // the closed-form laws cost less than the memo
+                        Some(c) if matches!(law, CreepLaw::Fastsim(_)) => {
+                            c.creep(k, z, &input, || law.forces(&input))
+                        }
+                        _ => law.forces(&input),
+                    };
                     zf.creepage = [xi, eta, spin];
                     zf.creep = creep;
                     zf.semi_axes_m = [a, b];

@@ -31,7 +31,8 @@ pub struct Fastsim {
     /// Σ f(x̂, ŷ) ΔÂ of the pressure shape over the discretised unit ellipse, so that the
     /// discrete normal pressure sums exactly to N.
     shape_integral: f64,
-    /// Pressure shape f at every element centre of the unit ellipse, row-major (ny × nx).
+    /// Pressure shape f at every element centre of the unit ellipse, element-major (nx × ny:
+    /// the ny strips' values of element n are contiguous, as the march reads them).
     shape_at: Vec<f64>,
 }
 
@@ -50,7 +51,7 @@ impl Fastsim {
             }
         }
         let mut shape_integral = 0.0;
-        let mut shape_at = Vec::with_capacity(nx * ny);
+        let mut shape_at = vec![0.0; nx * ny];
         let dy = 2.0 / ny as f64;
         for j in 0..ny {
             let y = -1.0 + (j as f64 + 0.5) * dy;
@@ -60,7 +61,7 @@ impl Fastsim {
                 let x = ay - (n as f64 + 0.5) * dx;
                 let f = Self::shape(bound, 1.0 - x * x - y * y);
                 shape_integral += f * dx * dy;
-                shape_at.push(f);
+                shape_at[n * ny + j] = f;
             }
         }
         Ok(Self {
@@ -139,23 +140,33 @@ impl Fastsim {
         let mut sx = [0.0; MAX];
         let mut sy = [0.0; MAX];
         let mut sm = [0.0; MAX];
-        for n in 0..nx {
-            let c = n as f64 + 0.5;
-            for j in 0..ny {
-                let x = ay[j] - c * dx[j];
-                // adhesion increments from the previous centre (leading edge for n = 0)
-                let step = x_prev[j] - x;
-                px[j] -= wx[j] * step;
-                py[j] -= ky * step + 0.5 * kp * step * (x_prev[j] + x);
-                x_prev[j] = x;
-                let limit = mu_p * self.shape_at[j * nx + n];
-                let mag2 = px[j] * px[j] + py[j] * py[j];
-                let scale = ((limit * limit) / mag2.max(1e-300)).min(1.0).sqrt();
-                px[j] *= scale;
-                py[j] *= scale;
-                sx[j] += px[j];
-                sy[j] += py[j];
-                sm[j] += x * py[j] - yv[j] * px[j];
+        {
+            // lanes cut to the ny strips: every index below is in bounds by construction, so
+            // the strip loop has no bounds checks and vectorises
+            let (ay, dxs, wx, yv) = (&ay[..ny], &dx[..ny], &wx[..ny], &yv[..ny]);
+            let x_prev = &mut x_prev[..ny];
+            let (px, py) = (&mut px[..ny], &mut py[..ny]);
+            let (sx, sy, sm) = (&mut sx[..ny], &mut sy[..ny], &mut sm[..ny]);
+            for (n, shape) in self.shape_at.chunks_exact(ny).take(nx).enumerate() {
+                let c = n as f64 + 0.5;
+                for j in 0..ny {
+                    let x = ay[j] - c * dxs[j];
+                    // adhesion increments from the previous centre (leading edge for n = 0)
+                    let step = x_prev[j] - x;
+                    let mut pxj = px[j] - wx[j] * step;
+                    let mut pyj = py[j] - (ky * step + 0.5 * kp * step * (x_prev[j] + x));
+                    x_prev[j] = x;
+                    let limit = mu_p * shape[j];
+                    let mag2 = pxj * pxj + pyj * pyj;
+                    let scale = ((limit * limit) / mag2.max(1e-300)).min(1.0).sqrt();
+                    pxj *= scale;
+                    pyj *= scale;
+                    px[j] = pxj;
+                    py[j] = pyj;
+                    sx[j] += pxj;
+                    sy[j] += pyj;
+                    sm[j] += x * pyj - yv[j] * pxj;
+                }
             }
         }
         let mut f = CreepForces::default();
