@@ -206,7 +206,7 @@ fn main() {
                         sc.run.t_end_s,
                         r.wall_time_s,
                         &format!(
-                            "roll max {:.4} rad, air injected {:.4} kg (main: 0.0140 rad, 0.0181 kg)",
+                            "roll max {:.5} rad, air injected {:.5} kg (main: 0.0140 rad, 0.0181 kg)",
                             s.roll_angle_max_rad, s.air_injected_kg
                         ),
                         &r.stats,
@@ -255,7 +255,7 @@ fn main() {
                             )
                             .map(|m| m.a_w_m_s2)
                             .unwrap_or(f64::NAN);
-                            format!("{} {a:.4}", s.name)
+                            format!("{} {a:.5}", s.name)
                         })
                         .collect();
                     line(

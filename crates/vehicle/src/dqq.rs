@@ -139,7 +139,7 @@ impl CircuitEdits {
 
 /// The vehicle `spec` with `options.<key> = value` set in its circuit (the circuit becomes
 /// an inline table).
-fn with_circuit_option(
+pub(crate) fn with_circuit_option(
     spec: &VehicleSpec,
     key: &str,
     value: toml::Value,

@@ -62,11 +62,25 @@ pub struct TrackRunScenario {
     /// history (`VehicleDae::set_restart_on_continuous_switches`): for back-to-back speed
     /// comparisons only. Default `false`.
     pub restart_on_valve_switches: bool,
+    /// Regularisation width of the √Δp laws of the circuit for this run, Pa (the circuit's
+    /// `options.dp_small_pa`; None keeps the circuit file's value, 10 Pa by default). Default
+    /// 40 Pa, as the standing car (`DqqScenario::orifice_dp_small_pa`): with 10 Pa the comfort
+    /// run at 10 m/s failed Newton's iteration 165 times (most in the first 2 s, while the
+    /// irregularities fade in and the bellows–tank orifices carry almost no flow), with a
+    /// fresh Jacobian too (convergence rate ≈ 1 on the bogie vertical and roll velocities
+    /// that the bellows forces drive): the correction flips the sign of the orifice flow on
+    /// the square-root branch at every iteration. With 40 Pa: 2 failures, 592 → 188 model
+    /// Jacobians; a_w z centre/front/rear 0.02157/0.03362/0.03745 → 0.02157/0.03360/0.03744
+    /// m/s² (20 m/s: 0.05701/0.09659/0.06280 → 0.05700/0.09658/0.06280; curve R 100 m with
+    /// valves: roll max 0.01401 rad both, air injected 0.01813 → 0.01812 kg). 40 Pa lowers
+    /// the flow only below Δp ≈ 40 Pa (0.5 g/s through the 9 mm orifice).
+    pub orifice_dp_small_pa: Option<f64>,
 }
 
 impl TrackRunScenario {
     /// Defaults on `track`: FASTSIM 10 × 10 with the elliptic traction bound, μ = 0.3,
-    /// rtol 1e-4, atol 1e-6 (1e-4 on the wheelset velocities), samples every 0.01 s, valves connected, the circuit file's h_eq.
+    /// rtol 1e-4, atol 1e-6 (1e-4 on the wheelset velocities), samples every 0.01 s, valves
+    /// connected, the circuit file's h_eq, √Δp laws regularised below 40 Pa.
     pub fn new(track: Arc<Track>, speed_m_per_s: f64, t_end_s: f64) -> Self {
         Self {
             track,
@@ -82,6 +96,7 @@ impl TrackRunScenario {
             atol_mechanics: 1e-6,
             wheelset_rate_atol_factor: 100.0,
             restart_on_valve_switches: false,
+            orifice_dp_small_pa: Some(40.0),
         }
     }
 
@@ -99,6 +114,11 @@ impl TrackRunScenario {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("{n} = {v} must be finite and > 0"));
             }
+        }
+        if let Some(v) = self.orifice_dp_small_pa
+            && !(v.is_finite() && v > 0.0)
+        {
+            return Err(format!("orifice_dp_small_pa = {v} must be finite and > 0"));
         }
         if !self.start_m.is_finite() {
             return Err(format!("start_m = {} must be finite", self.start_m));
@@ -307,11 +327,14 @@ impl TrackRunSetup {
     /// equilibrium and sets the wheelsets spinning.
     pub fn new(spec: &VehicleSpec, sc: &TrackRunScenario) -> Result<Self, TrackRunError> {
         sc.check().map_err(TrackRunError::Parameter)?;
-        let spec = if sc.valves {
+        let mut spec = if sc.valves {
             spec.clone()
         } else {
             without_valves(spec)?
         };
+        if let Some(dp) = sc.orifice_dp_small_pa {
+            spec = crate::dqq::with_circuit_option(&spec, "dp_small_pa", dp.into())?;
+        }
         let geometry = geometry(&spec)?;
         let rolling_radius_m = geometry.rigid_contact(0.0).left.rolling_radius_m;
         let dae = build(&spec, sc, &geometry, sc.speed_m_per_s)?;
