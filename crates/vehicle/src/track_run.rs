@@ -58,6 +58,13 @@ pub struct TrackRunScenario {
     /// common tolerance, set the step size (1.3 ms on the comfort run) while the carbody
     /// results stay the same to four digits with 100.
     pub wheelset_rate_atol_factor: f64,
+    /// Factor on `atol_mechanics` for the bogie velocities (bodies named `bogie…`). With the
+    /// wheelset velocities loosened, the bogie lateral and roll velocities set the step of the
+    /// comfort run (64 % of the error sums on the bogie lateral velocities at 20 m/s); at 10
+    /// (1e-5 m/s, rad/s) the 20 m/s run takes 25 439 steps instead of 28 930 and its a_w z
+    /// centre/front/rear are the same to five digits (0.05700/0.09658/0.06280 m/s²; 10 m/s
+    /// 0.02157/0.03360/0.03744 both). Default 10.
+    pub bogie_rate_atol_factor: f64,
     /// Restart the integrator at every valve switch, as before the switches kept the BDF
     /// history (`VehicleDae::set_restart_on_continuous_switches`): for back-to-back speed
     /// comparisons only. Default `false`.
@@ -79,7 +86,8 @@ pub struct TrackRunScenario {
 
 impl TrackRunScenario {
     /// Defaults on `track`: FASTSIM 10 × 10 with the elliptic traction bound, μ = 0.3,
-    /// rtol 1e-4, atol 1e-6 (1e-4 on the wheelset velocities), samples every 0.01 s, valves
+    /// rtol 1e-4, atol 1e-6 (1e-4 on the wheelset velocities, 1e-5 on the bogie velocities),
+    /// samples every 0.01 s, valves
     /// connected, the circuit file's h_eq, √Δp laws regularised below 40 Pa.
     pub fn new(track: Arc<Track>, speed_m_per_s: f64, t_end_s: f64) -> Self {
         Self {
@@ -95,6 +103,7 @@ impl TrackRunScenario {
             rtol: 1e-4,
             atol_mechanics: 1e-6,
             wheelset_rate_atol_factor: 100.0,
+            bogie_rate_atol_factor: 10.0,
             restart_on_valve_switches: false,
             orifice_dp_small_pa: Some(40.0),
         }
@@ -108,6 +117,7 @@ impl TrackRunScenario {
             ("rtol", self.rtol),
             ("atol_mechanics", self.atol_mechanics),
             ("wheelset_rate_atol_factor", self.wheelset_rate_atol_factor),
+            ("bogie_rate_atol_factor", self.bogie_rate_atol_factor),
             ("friction", self.friction),
         ];
         for (n, v) in pos {
@@ -532,6 +542,13 @@ impl TrackRunSetup {
                 if model.tree().coordinate_name(k).starts_with(&prefix) {
                     atol[layout.v + k] = atol_ws;
                 }
+            }
+        }
+        // bogie velocities (bodies named `bogie…`, as the reported channels)
+        let atol_bogie = sc.atol_mechanics * sc.bogie_rate_atol_factor;
+        for k in 0..nv {
+            if model.tree().coordinate_name(k).starts_with("bogie") {
+                atol[layout.v + k] = atol_bogie;
             }
         }
         let mut opts = SolverOptions::with_tolerances(sc.rtol, Tolerance::PerComponent(atol));
