@@ -70,6 +70,32 @@
 //! - curve (4 events): 66× → 69×, roll 0.0140 rad and air 0.0181 kg in both;
 //! - loading (81 events): 153× → 160×, air injected 0.3147 kg in both.
 //!
+//! Comfort speed. FASTSIM's strip loop runs on bounds-free lanes with the pressure shape
+//! stored element-major (same bits), and each wheelset's contact memo keeps the creep forces
+//! of every zone with their inputs (a finite-difference Jacobian column that moves another
+//! body leaves the inputs bit for bit the same); then the √Δp laws regularised below 40 Pa
+//! on the running car too (`TrackRunScenario::orifice_dp_small_pa`: the 165 Newton failures
+//! at 10 m/s were the square-root branch of the bellows–tank orifices, convergence rate ≈ 1
+//! on the bogie vertical and roll velocities with a fresh Jacobian, most in the first 2 s
+//! while the irregularities fade in), and the bogie velocities at 1e-5
+//! (`TrackRunScenario::bogie_rate_atol_factor`, they held 64 % of the error sums). The
+//! contact geometry was already tabulated on the running-car path (bilinear lookup,
+//! `ContactTable::lookup`); the online search runs only while the tables are built, before
+//! the timed integration (test `contact_table` compares the two). Back to back on one core
+//! (`taskset -c 1`) of the shared 2-core machine under a load average of about 3, main
+//! (commit a5f9448) → this, two rounds:
+//!
+//! - comfort 20 m/s: 51.7× → 60.1× and 41.7× → 49.3× (29 112 → 25 439 steps, 80 → 26
+//!   Jacobians, 17 → 0 Newton failures); a_w z centre/front/rear 0.05701/0.09659/0.06280 →
+//!   0.05700/0.09658/0.06280 m/s²;
+//! - comfort 10 m/s: 35.4× → 62.3× and 34.3× → 43.9× (592 → 108 Jacobians, 165 → 0 Newton
+//!   failures); a_w z 0.02157/0.03362/0.03745 → 0.02157/0.03360/0.03744 m/s²;
+//! - curve R 100 m with valves, h_eq 10: 124–130× → 177–204× (4450 → 3349 steps); roll max
+//!   0.01401 rad both, air injected 0.01813 → 0.01812 kg.
+//!
+//! With the FASTSIM changes alone (same steps, same bits) comfort 20 m/s went 35–37× → 45–48×
+//! on the same loaded core. The 60× target on an idle core was not measured (no idle core).
+//!
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
 //! 10 m/s, `comfort10` only that), and add `baseline` to run loading, curve and comfort first
