@@ -93,8 +93,10 @@
 //! - curve R 100 m with valves, h_eq 10: 124–130× → 177–204× (4450 → 3349 steps); roll max
 //!   0.01401 rad both, air injected 0.01813 → 0.01812 kg.
 //!
-//! With the FASTSIM changes alone (same steps, same bits) comfort 20 m/s went 35–37× → 45–48×
-//! on the same loaded core. The 60× target on an idle core was not measured (no idle core).
+//! A third round at a load average of 1.4: comfort 20 m/s 43.9× → 64.9×, 10 m/s 33.5× →
+//! 56.4×. With the FASTSIM changes alone (same steps, same bits) comfort 20 m/s went
+//! 35–37× → 45–48× on the same loaded core. No core was idle for a measurement on an idle
+//! core.
 //!
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
