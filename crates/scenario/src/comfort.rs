@@ -1,7 +1,8 @@
 //! `comfort`: the comfort test (thesis §4.2.4; results §4.3.3 and §4.5.4, Tables 4.5 and 4.8).
 //! The physics lives in `pneumetro_vehicle::comfort_run`; the ISO 2631-1 evaluation in
 //! `pneumetro_comfort`. This file declares the parameters and writes the files of a run: the
-//! MCAP log of every channel, a CSV of the floor accelerations, the comfort report
+//! MCAP log of every channel and the time history at `log_interval_s`, the floor accelerations
+//! at 200 Hz (`floor_accelerations.csv`), the comfort report
 //! (`comfort.md`, `comfort.json`, weighted-PSD plots) and `summary.json` with the Wk-weighted
 //! r.m.s. of the vertical floor acceleration at the carbody centre and above each bogie and the
 //! Wd-weighted lateral one at the centre.
@@ -13,9 +14,10 @@ use crate::registry::{ScenarioRunner, VehicleUse};
 use crate::run::{OutputDir, ResolvedRun};
 use pneumetro_comfort::report::{MeasuringPoint, ReportOptions, write_comfort_report};
 use pneumetro_output::Summary;
+use pneumetro_output::csv::{Column, TimeHistoryCsv};
 use pneumetro_track::Track;
 use pneumetro_vehicle::VehicleSpec;
-use pneumetro_vehicle::comfort_run::{ComfortRunScenario, ComfortRunSetup};
+use pneumetro_vehicle::comfort_run::{ComfortRunScenario, ComfortRunSetup, FloorSeries};
 use pneumetro_vehicle::track_run::TrackRunError;
 use std::sync::Arc;
 
@@ -117,7 +119,7 @@ impl ScenarioRunner for Comfort {
             known::HEAT_TRANSFER_W_PER_K.with_default(ParamDefault::Number(10.0)),
             known::T_END_S.with_default(ParamDefault::Number(105.0)),
             WARM_UP,
-            known::LOG_INTERVAL_S.with_default(ParamDefault::Number(0.005)),
+            known::LOG_INTERVAL_S.with_default(ParamDefault::Number(0.05)),
             known::RTOL.with_default(ParamDefault::Number(1e-4)),
             known::SEED.with_default(ParamDefault::Optional),
             SPECTRUM,
@@ -130,17 +132,20 @@ impl ScenarioRunner for Comfort {
         let spec = VehicleSpec::from_file(&vehicle.path)
             .map_err(|e| run_error(TrackRunError::Vehicle(e)))?;
         let interval = run.number("log_interval_s")?;
-        if interval > 0.005 + 1e-12 {
+        let per_row = interval / SENSOR_INTERVAL_S;
+        if per_row < 1.0 - 1e-9 || (per_row - per_row.round()).abs() > 1e-6 {
             return Err(RunError::Input(crate::InputError::invalid(
                 None,
                 "log_interval_s",
                 format!(
-                    "{interval} s: the ISO 2631-1 weightings need samples at 200 Hz or more (log_interval_s ≤ 0.005 s)"
+                    "{interval} s: the full rows are logged at a whole multiple of the floor sensors' {SENSOR_INTERVAL_S} s (200 Hz for the ISO 2631-1 weightings), e.g. 0.005, 0.01, 0.05"
                 ),
             )));
         }
+        let mut track_sc = track_run(run, seeded_track(run)?)?;
+        track_sc.sensor_interval_s = Some(SENSOR_INTERVAL_S);
         let sc = ComfortRunScenario {
-            run: track_run(run, seeded_track(run)?)?,
+            run: track_sc,
             warm_up_s: run.number("warm_up_s")?,
         };
         let setup = ComfortRunSetup::new(&spec, &sc).map_err(run_error)?;
@@ -153,6 +158,7 @@ impl ScenarioRunner for Comfort {
             Err(e) => return Err(files.fail(e, Summary::new())),
         };
         files.finish(sc.run.t_end_s, &res.stats)?;
+        write_floor_csv(&out.file(FLOOR_CSV), &series, SENSOR_INTERVAL_S)?;
         let g = spec.gravity_m_per_s2;
         let dynamic: Vec<(String, [Vec<f64>; 3])> = series
             .iter()
@@ -168,7 +174,7 @@ impl ScenarioRunner for Comfort {
             .iter()
             .map(|(name, [x, y, z])| MeasuringPoint {
                 name,
-                sample_rate_hz: 1.0 / sc.run.output_interval_s,
+                sample_rate_hz: sc.sample_rate_hz(),
                 x_m_s2: x,
                 y_m_s2: y,
                 z_m_s2: z,
@@ -218,4 +224,38 @@ impl ScenarioRunner for Comfort {
         s.set_solver(totals(&res.stats, sc.run.t_end_s));
         Ok(s)
     }
+}
+
+/// Sampling interval of the floor sensors, s (200 Hz: ISO 2631-1 W_k and W_d).
+const SENSOR_INTERVAL_S: f64 = 0.005;
+
+/// The floor sensors' specific forces at every sensor time (the time history and the log
+/// hold the full rows at `log_interval_s`).
+const FLOOR_CSV: &str = "floor_accelerations.csv";
+
+fn write_floor_csv(
+    path: &std::path::Path,
+    series: &[FloorSeries],
+    dt_s: f64,
+) -> Result<(), RunError> {
+    let err = |e: pneumetro_output::OutputError| {
+        RunError::Input(crate::InputError::invalid(None, FLOOR_CSV, e.to_string()))
+    };
+    let columns: Vec<Column> = series
+        .iter()
+        .flat_map(|s| {
+            ["x", "y", "z"].map(|a| Column::new(&format!("{}.a{a}_m_per_s2", s.name), "m/s²"))
+        })
+        .collect();
+    let mut csv = TimeHistoryCsv::create(path, &columns).map_err(err)?;
+    let n = series.first().map_or(0, |s| s.xyz_m_per_s2[0].len());
+    let mut values = Vec::with_capacity(columns.len());
+    for k in 0..n {
+        values.clear();
+        for s in series {
+            values.extend(s.xyz_m_per_s2.iter().map(|axis| axis[k]));
+        }
+        csv.write(k as f64 * dt_s, &values).map_err(err)?;
+    }
+    csv.finish().map_err(err)
 }

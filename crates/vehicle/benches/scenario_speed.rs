@@ -95,8 +95,14 @@
 //!
 //! A third round at a load average of 1.4: comfort 20 m/s 43.9× → 64.9×, 10 m/s 33.5× →
 //! 56.4×. With the FASTSIM changes alone (same steps, same bits) comfort 20 m/s went
-//! 35–37× → 45–48× on the same loaded core. No core was idle for a measurement on an idle
-//! core.
+//! 35–37× → 45–48× on the same loaded core.
+//!
+//! The comfort run samples its floor sensors at 200 Hz and the full result rows (every force
+//! element, FASTSIM included, and the circuit log) every 0.05 s
+//! (`TrackRunScenario::sensor_interval_s`); the integrator stops at the same times and the
+//! a_w are the same bits. On an idle core (`taskset -c 1`, load average below 0.3), four runs
+//! each, minutes apart: comfort 20 m/s 41.2/46.7/56.3/54.9× → 56.0/66.9/76.1/74.0×, 10 m/s
+//! 39.4/44.3/43.2/44.4× → 62.1/68.2/61.9/70.4×.
 //!
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs

@@ -29,16 +29,24 @@ impl ComfortRunScenario {
     /// (thesis: 100 s) evaluated, samples at 200 Hz; at t = 0 the leading wheelset is at the
     /// track origin (where the irregularities start to fade in, so that the standing car's
     /// equilibrium is a consistent start for the running car).
+    ///
+    /// The floor sensors are sampled at 200 Hz (ISO 2631-1 W_k and W_d need it), the full
+    /// result rows (contact forces, circuit) every 0.05 s: a full row evaluates every force
+    /// element, FASTSIM included, and at 200 Hz cost a fifth of the run.
     pub fn thesis(track: Arc<Track>, speed_m_per_s: f64, duration_s: f64) -> Self {
         let warm_up_s = 5.0;
         let mut run = TrackRunScenario::new(track, speed_m_per_s, warm_up_s + duration_s);
-        run.output_interval_s = 1.0 / 200.0;
+        run.output_interval_s = 0.05;
+        run.sensor_interval_s = Some(1.0 / 200.0);
         Self { run, warm_up_s }
     }
 
-    /// Sample rate of the results, Hz.
+    /// Sample rate of the floor sensors, Hz.
     pub fn sample_rate_hz(&self) -> f64 {
-        1.0 / self.run.output_interval_s
+        1.0 / self
+            .run
+            .sensor_interval_s
+            .unwrap_or(self.run.output_interval_s)
     }
 }
 
@@ -51,39 +59,37 @@ pub struct FloorSeries {
     pub xyz_m_per_s2: [Vec<f64>; 3],
 }
 
-/// Collects the floor-sensor channels of a run.
+/// Collects the floor-sensor samples of a run.
 pub struct FloorRecorder {
-    columns: Vec<[usize; 3]>,
     /// The series, one per sensor, in the vehicle file's order.
     pub series: Vec<FloorSeries>,
 }
 
 impl FloorRecorder {
     /// For the sensors of `setup`, with room for every sample of its run (t = 0 and each
-    /// output time), so that recording never reallocates.
+    /// sensor time), so that recording never reallocates.
     pub fn new(setup: &TrackRunSetup) -> Self {
         let sc = setup.scenario();
-        let samples = (sc.t_end_s / sc.output_interval_s).round().max(1.0) as usize + 1;
-        let mut columns = Vec::new();
-        let mut series = Vec::new();
-        for s in &setup.dae().vehicle().sensors {
-            let c = |a: &str| setup.channel(&format!("{}.a{a}_m_per_s2", s.name));
-            if let (Some(x), Some(y), Some(z)) = (c("x"), c("y"), c("z")) {
-                columns.push([x, y, z]);
-                series.push(FloorSeries {
-                    name: s.name.clone(),
-                    xyz_m_per_s2: std::array::from_fn(|_| Vec::with_capacity(samples)),
-                });
-            }
-        }
-        Self { columns, series }
+        let dt = sc.sensor_interval_s.unwrap_or(sc.output_interval_s);
+        let samples = (sc.t_end_s / dt).round().max(1.0) as usize + 1;
+        let series = setup
+            .dae()
+            .vehicle()
+            .sensors
+            .iter()
+            .map(|s| FloorSeries {
+                name: s.name.clone(),
+                xyz_m_per_s2: std::array::from_fn(|_| Vec::with_capacity(samples)),
+            })
+            .collect();
+        Self { series }
     }
 
-    /// Takes one sample row.
-    pub fn push(&mut self, row: &[f64]) {
-        for (c, s) in self.columns.iter().zip(&mut self.series) {
-            for k in 0..3 {
-                s.xyz_m_per_s2[k].push(row[c[k]]);
+    /// Takes one sample of every sensor (x, y, z per sensor, as `run_with_sensors` gives it).
+    pub fn push(&mut self, values: &[f64]) {
+        for (s, v) in self.series.iter_mut().zip(values.chunks_exact(3)) {
+            for (axis, &a) in s.xyz_m_per_s2.iter_mut().zip(v) {
+                axis.push(a);
             }
         }
     }
@@ -128,10 +134,9 @@ impl ComfortRunSetup {
         on_sample: &mut SampleSink<'_>,
     ) -> Result<(Vec<FloorSeries>, TrackRunResult), TrackRunError> {
         let mut rec = FloorRecorder::new(&self.run);
-        let res = self.run.run(&mut |t, row| {
-            rec.push(row);
-            on_sample(t, row)
-        })?;
+        let res = self
+            .run
+            .run_with_sensors(on_sample, &mut |_, values| rec.push(values))?;
         Ok((rec.series, res))
     }
 }

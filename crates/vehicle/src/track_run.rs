@@ -49,6 +49,12 @@ pub struct TrackRunScenario {
     pub friction: f64,
     /// Sampling interval of the results, s.
     pub output_interval_s: f64,
+    /// Sampling interval of the floor sensors alone, s (None: the sensors are sampled with the
+    /// results). A whole fraction of `output_interval_s`: between two result rows only the
+    /// carbody kinematics and accelerations are evaluated, not the force elements (wheel/rail
+    /// contact, creep) and the circuit log of a full row. The integrator stops at every sensor
+    /// time either way, so its steps do not depend on this setting.
+    pub sensor_interval_s: Option<f64>,
     /// Relative tolerance of the integrator.
     pub rtol: f64,
     /// Absolute tolerance of the mechanical coordinates and velocities (m, rad, m/s, rad/s).
@@ -100,6 +106,7 @@ impl TrackRunScenario {
             creep_law: fastsim(),
             friction: 0.3,
             output_interval_s: 0.01,
+            sensor_interval_s: None,
             rtol: 1e-4,
             atol_mechanics: 1e-6,
             wheelset_rate_atol_factor: 100.0,
@@ -129,6 +136,17 @@ impl TrackRunScenario {
             && !(v.is_finite() && v > 0.0)
         {
             return Err(format!("orifice_dp_small_pa = {v} must be finite and > 0"));
+        }
+        if let Some(dt) = self.sensor_interval_s {
+            let ratio = self.output_interval_s / dt;
+            if !(dt.is_finite() && dt > 0.0 && ratio >= 1.0 - 1e-9)
+                || (ratio - ratio.round()).abs() > 1e-6
+            {
+                return Err(format!(
+                    "sensor_interval_s = {dt} must be > 0 and a whole fraction of output_interval_s = {}",
+                    self.output_interval_s
+                ));
+            }
         }
         if !self.start_m.is_finite() {
             return Err(format!("start_m = {} must be finite", self.start_m));
@@ -495,24 +513,75 @@ impl TrackRunSetup {
             row.push(if q.abs() > 1e-9 { yf / q } else { 0.0 });
         }
         if self.probes.sensors > 0 {
-            body_accelerations(model, &mut ws.data, &yp[layout.v..layout.v + model.nv()]);
-            let g = model.gravity();
-            for s in &vehicle.sensors {
-                let a = point_acceleration(&ws.data, &s.point);
-                // specific force (what an accelerometer reads) in the carbody axes
-                let rot = ws.data.kin.world_m_body[s.point.body.0].rot;
-                let f = rot.transpose() * (a - g);
-                row.extend([f.x, f.y, f.z]);
-            }
+            self.push_sensors(yp, ws, row);
         }
         push_circuit_log(dae, y, ws, circuit_log, row);
         Ok(())
+    }
+
+    /// Appends the specific force (what an accelerometer reads, carbody axes, m/s²) of each
+    /// floor sensor to `row`, from the kinematics of the last `dae.ports` call on `ws`.
+    fn push_sensors(
+        &self,
+        yp: &[f64],
+        ws: &mut <VehicleDae<PneumaticSecondary> as Dae>::Workspace,
+        row: &mut Vec<f64>,
+    ) {
+        let vehicle = self.dae.vehicle();
+        let model = &vehicle.model;
+        let layout = *self.dae.layout();
+        body_accelerations(model, &mut ws.data, &yp[layout.v..layout.v + model.nv()]);
+        let g = model.gravity();
+        for s in &vehicle.sensors {
+            let a = point_acceleration(&ws.data, &s.point);
+            let rot = ws.data.kin.world_m_body[s.point.body.0].rot;
+            let f = rot.transpose() * (a - g);
+            row.extend([f.x, f.y, f.z]);
+        }
+    }
+
+    /// The floor sensors alone at (t, y, y'): `row` gets three values per sensor (x, y, z).
+    fn record_sensors(
+        &self,
+        t: f64,
+        y: &[f64],
+        yp: &[f64],
+        ws: &mut <VehicleDae<PneumaticSecondary> as Dae>::Workspace,
+        row: &mut Vec<f64>,
+    ) -> Result<(), TrackRunError> {
+        self.dae
+            .ports(t, y, ws)
+            .map_err(|e| TrackRunError::Solver {
+                t,
+                message: e.to_string(),
+            })?;
+        row.clear();
+        self.push_sensors(yp, ws, row);
+        Ok(())
+    }
+
+    /// Index of the first sensor channel in a result row (the sensors' x, y, z follow in the
+    /// vehicle file's order).
+    fn first_sensor_channel(&self) -> Option<usize> {
+        let first = self.dae.vehicle().sensors.first()?;
+        self.channel(&format!("{}.ax_m_per_s2", first.name))
     }
 
     /// Integrates the run; `on_sample(t, values)` receives every sample (values in the order of
     /// [`TrackRunSetup::channels`]) as soon as it is computed, so a failed run keeps what came
     /// before the failure.
     pub fn run(&self, on_sample: &mut SampleSink<'_>) -> Result<TrackRunResult, TrackRunError> {
+        self.run_with_sensors(on_sample, &mut |_, _| {})
+    }
+
+    /// As [`TrackRunSetup::run`], and `on_sensors(t, values)` receives the floor sensors
+    /// (x, y, z specific force per sensor, m/s², carbody axes) at t = 0 and every
+    /// `sensor_interval_s` (every output time without it), result rows included.
+    pub fn run_with_sensors(
+        &self,
+        on_sample: &mut SampleSink<'_>,
+        on_sensors: &mut dyn FnMut(f64, &[f64]),
+    ) -> Result<TrackRunResult, TrackRunError> {
         let dae = &self.dae;
         let sc = &self.scenario;
         let circuit = dae.secondary().circuit();
@@ -574,21 +643,40 @@ impl TrackRunSetup {
             &mut circuit_log,
         )?;
         on_sample(0.0, &row).map_err(|m| TrackRunError::Solver { t: 0.0, message: m })?;
+        let n_sensor_values = 3 * dae.vehicle().sensors.len();
+        let sensor_columns = self.first_sensor_channel().map(|c| c..c + n_sensor_values);
+        if let Some(c) = &sensor_columns {
+            on_sensors(0.0, &row[c.clone()]);
+        }
         let stored0 = air.stored(&row);
         let n_out = (sc.t_end_s / sc.output_interval_s).round().max(1.0) as usize;
+        let (sensor_dt, per_row) = match sc.sensor_interval_s {
+            Some(dt) => (dt, (sc.output_interval_s / dt).round() as usize),
+            None => (sc.output_interval_s, 1),
+        };
+        let n_stops = n_out * per_row;
         let start = Instant::now();
         let mut y = vec![0.0; dae.dim()];
         let mut yp = vec![0.0; dae.dim()];
-        for k in 1..=n_out {
-            let t_out = (k as f64 * sc.output_interval_s).min(sc.t_end_s);
+        let mut sensor_row = Vec::with_capacity(n_sensor_values);
+        for k in 1..=n_stops {
+            let t_out = (k as f64 * sensor_dt).min(sc.t_end_s);
             solver.solve_to(t_out).map_err(fail(solver.t()))?;
             y.copy_from_slice(solver.y());
             yp.copy_from_slice(solver.yp());
-            self.record(t_out, &y, &yp, &mut ws, &mut row, &mut circuit_log)?;
-            on_sample(t_out, &row).map_err(|m| TrackRunError::Solver {
-                t: t_out,
-                message: m,
-            })?;
+            if k % per_row == 0 {
+                self.record(t_out, &y, &yp, &mut ws, &mut row, &mut circuit_log)?;
+                on_sample(t_out, &row).map_err(|m| TrackRunError::Solver {
+                    t: t_out,
+                    message: m,
+                })?;
+                if let Some(c) = &sensor_columns {
+                    on_sensors(t_out, &row[c.clone()]);
+                }
+            } else if sensor_columns.is_some() {
+                self.record_sensors(t_out, &y, &yp, &mut ws, &mut sensor_row)?;
+                on_sensors(t_out, &sensor_row);
+            }
         }
         let wall = start.elapsed().as_secs_f64();
         Ok(TrackRunResult {

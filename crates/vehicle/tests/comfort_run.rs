@@ -10,7 +10,7 @@ use pneumetro_comfort::Weighting;
 use pneumetro_comfort::metrics::{EvaluationOptions, evaluate_axis};
 use pneumetro_track::Track;
 use pneumetro_vehicle::VehicleSpec;
-use pneumetro_vehicle::comfort_run::{ComfortRunScenario, run_comfort};
+use pneumetro_vehicle::comfort_run::{ComfortRunScenario, ComfortRunSetup, run_comfort};
 use std::path::PathBuf;
 use std::sync::Arc;
 
@@ -97,5 +97,46 @@ fn weighted_floor_accelerations_are_of_the_thesis_order_and_grow_with_speed() {
     }
     for k in 0..4 {
         assert!(fast[k] > slow[k], "20 m/s {fast:?} vs 10 m/s {slow:?}");
+    }
+}
+
+#[test]
+fn floor_sensors_sampled_between_result_rows_are_those_of_full_rows() {
+    // 3 s at 20 m/s: sensors at 200 Hz with full rows every 0.05 s, against full rows at
+    // 200 Hz. The integrator stops at the same times, so every floor sample must be the same
+    // number, and the full rows must fall on every tenth sensor time.
+    let mut light = ComfortRunScenario::thesis(track(), 20.0, 0.0);
+    light.warm_up_s = 0.0;
+    light.run.t_end_s = 3.0;
+    let mut full = light.clone();
+    full.run.output_interval_s = 0.005;
+    full.run.sensor_interval_s = None;
+    let spec = spec();
+    let mut rows_light = Vec::new();
+    let setup = ComfortRunSetup::new(&spec, &light).unwrap();
+    let (series_light, _) = setup
+        .run(&mut |t, _| {
+            rows_light.push(t);
+            Ok(())
+        })
+        .unwrap();
+    let (series_full, _) = run_comfort(&spec, &full).unwrap();
+    assert_eq!(rows_light.len(), 61, "t = 0 and every 0.05 s to 3 s");
+    assert!((rows_light[60] - 3.0).abs() < 1e-12);
+    assert_eq!(
+        series_light.len(),
+        3,
+        "floor_centre, floor_front, floor_rear"
+    );
+    for (a, b) in series_light.iter().zip(&series_full) {
+        assert_eq!(a.name, b.name);
+        for axis in 0..3 {
+            assert_eq!(a.xyz_m_per_s2[axis].len(), 601, "t = 0 and every 5 ms");
+            assert_eq!(
+                a.xyz_m_per_s2[axis], b.xyz_m_per_s2[axis],
+                "{} axis {axis}",
+                a.name
+            );
+        }
     }
 }
