@@ -100,10 +100,19 @@
 //! The comfort run samples its floor sensors at 200 Hz and the full result rows (every force
 //! element, FASTSIM included, and the circuit log) every 0.05 s
 //! (`TrackRunScenario::sensor_interval_s`); the integrator stops at the same times and the
-//! a_w are the same bits. On an idle core (`taskset -c 1`, load average below 0.3), four runs
-//! each, minutes apart: comfort 20 m/s 41.2/46.7/56.3/54.9× → 56.0/66.9/76.1/74.0×, 10 m/s
-//! 39.4/44.3/43.2/44.4× → 62.1/68.2/61.9/70.4×.
-//!
+//! a_w are the same bits. `baseline` also runs comfort with full rows at 200 Hz. Back to back
+//! on one core of the idle 2-core machine, three rounds (full rows → sensors only): 20 m/s
+//! 35.8 → 41.1×, 38.7 → 37.4×, 43.3 → 43.0×; 10 m/s 32.4 → 35.1×, 37.9 → 38.3×, 33.4 → 45.8×:
+//! no difference beyond the ±20 % spread of repeated runs, so the recording is not where the
+//! time goes. The same binary gave 56–76× at 20 m/s half an hour earlier and 37–43× in these
+//! rounds, with nothing else running on the machine: the host's speed, not the code, sets
+//! whether 50× is met, and only same-run ratios compare builds. This build against the one
+//! before the FASTSIM, regularisation and tolerance changes, alternated on the same core,
+//! two rounds each: comfort 20 m/s 28.6/26.6 → 37.6/40.7× (×1.42), 10 m/s 18.3/18.4 →
+//! 34.6/38.7× (×2.0), curve 76.5/73.9 → 110.6/103.1× (×1.43); ΔQ/Q, leak and loading the
+//! same within 5 % (dqq all valves 71.7/71.1 → 68.2/68.2×, no valves 266/268 → 255/285×,
+//! leak 671/691 → 667/696×, loading 199/205 → 182/200×).
+
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
 //! 10 m/s, `comfort10` only that), and add `baseline` to run loading, curve and comfort first
@@ -266,9 +275,20 @@ fn main() {
             pneumetro_track::Track::from_file(root("tracks/thesis_comfort_ore_low.toml"))
                 .expect("comfort track"),
         );
-        for &(restart, tag) in variants {
+        // with `baseline`, also the full result rows at the sensors' 200 Hz (every force
+        // element and the circuit log at each sensor time, as before `sensor_interval_s`)
+        let comfort_variants: Vec<(bool, bool, &str)> = variants
+            .iter()
+            .map(|&(restart, tag)| (restart, false, tag))
+            .chain((variants.len() > 1).then_some((false, true, " [full rows 200 Hz]")))
+            .collect();
+        for &(restart, full_rows, tag) in &comfort_variants {
             let mut sc = ComfortRunScenario::thesis(track.clone(), speed, 100.0);
             sc.run.restart_on_valve_switches = restart;
+            if full_rows {
+                sc.run.output_interval_s = 1.0 / 200.0;
+                sc.run.sensor_interval_s = None;
+            }
             match run_comfort(&spec, &sc) {
                 Ok((series, r)) => {
                     let options = pneumetro_comfort::metrics::EvaluationOptions {
