@@ -492,10 +492,7 @@ impl TrackRunSetup {
         let vehicle = dae.vehicle();
         let model = &vehicle.model;
         let layout = *dae.layout();
-        dae.ports(t, y, ws).map_err(|e| TrackRunError::Solver {
-            t,
-            message: e.to_string(),
-        })?;
+        self.ports_at(t, y, ws)?;
         let lambda = &y[layout.lambda..layout.lambda + model.nc()];
         let inputs = std::mem::take(&mut ws.inputs);
         force_element_outputs(model, &mut ws.data, t, &inputs, lambda);
@@ -549,15 +546,23 @@ impl TrackRunSetup {
         ws: &mut <VehicleDae<PneumaticSecondary> as Dae>::Workspace,
         row: &mut Vec<f64>,
     ) -> Result<(), TrackRunError> {
-        self.dae
-            .ports(t, y, ws)
-            .map_err(|e| TrackRunError::Solver {
-                t,
-                message: e.to_string(),
-            })?;
+        self.ports_at(t, y, ws)?;
         row.clear();
         self.push_sensors(yp, ws, row);
         Ok(())
+    }
+
+    /// Kinematics, force-element inputs and secondary ports of (t, y) on `ws`.
+    fn ports_at(
+        &self,
+        t: f64,
+        y: &[f64],
+        ws: &mut <VehicleDae<PneumaticSecondary> as Dae>::Workspace,
+    ) -> Result<(), TrackRunError> {
+        self.dae.ports(t, y, ws).map_err(|e| TrackRunError::Solver {
+            t,
+            message: e.to_string(),
+        })
     }
 
     /// Index of the first sensor channel in a result row (the sensors' x, y, z follow in the

@@ -9,6 +9,7 @@
 use std::sync::Arc;
 
 use pneumetro_pneumatic::BuildError;
+use pneumetro_pneumatic::chamber::HeatTransfer;
 use pneumetro_pneumatic::circuit::Circuit;
 use pneumetro_pneumatic::circuit::spec::{
     AmbientSpec, CircuitSpec, DensitySpec, HeatTransferSpec, InitialSpec,
@@ -22,20 +23,25 @@ use pneumetro_pneumatic::rig::{
 };
 
 use super::parameters::RigParameters;
-use super::rig::{GasTrajectory, RigSetup};
+use super::rig::{GasTrajectory, RigSetup, heat_law};
 
 /// Name of the rig's single line configuration.
 const LINE: &str = "line";
 
+/// The fitted model's heat-transfer law ([`heat_law`]) as a circuit spec.
 fn heat(h: f64, wall_capacity: f64, split: f64) -> HeatTransferSpec {
-    if wall_capacity > 0.0 {
-        HeatTransferSpec::Wall {
-            inner_w_per_k: h / split,
-            outer_w_per_k: h / (1.0 - split),
-            heat_capacity_j_per_k: wall_capacity,
-        }
-    } else {
-        HeatTransferSpec::Newton { h_w_per_k: h }
+    match heat_law(h, wall_capacity, split) {
+        HeatTransfer::Adiabatic => HeatTransferSpec::Adiabatic,
+        HeatTransfer::Newton { h_w_per_k } => HeatTransferSpec::Newton { h_w_per_k },
+        HeatTransfer::Wall {
+            inner_w_per_k,
+            outer_w_per_k,
+            heat_capacity_j_per_k,
+        } => HeatTransferSpec::Wall {
+            inner_w_per_k,
+            outer_w_per_k,
+            heat_capacity_j_per_k,
+        },
     }
 }
 

@@ -257,7 +257,7 @@ impl FacePipes {
 /// The heat-transfer law of a chamber: Newton exchange h_eq (Eq. 2.13) without wall capacity,
 /// else the lumped wall of Eq. 2.14 with gas-side conductance h_eq/κ and ambient-side
 /// h_eq/(1 − κ) (steady conductance h_eq whatever the capacity).
-fn heat_law(h: f64, capacity: f64, kappa: f64) -> HeatTransfer {
+pub(super) fn heat_law(h: f64, capacity: f64, kappa: f64) -> HeatTransfer {
     if capacity > 0.0 {
         HeatTransfer::Wall {
             inner_w_per_k: h / kappa,

@@ -92,18 +92,6 @@ pub enum ModeSwitch {
     Discontinuous,
 }
 
-/// Passes fired roots to their elements; returns whether any mode changed.
-pub fn handle_force_events(
-    model: &Model,
-    data: &mut Data,
-    t: f64,
-    inputs: &[f64],
-    lambda: &[f64],
-    fired: &[i8],
-) -> bool {
-    handle_force_switches(model, data, t, inputs, lambda, fired) != ModeSwitch::None
-}
-
 /// Passes fired roots to their elements; returns whether modes changed and whether the
 /// forces stay continuous across the changes.
 pub fn handle_force_switches(

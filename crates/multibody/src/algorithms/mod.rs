@@ -16,7 +16,7 @@ pub use crba::crba;
 pub use energy::{gravity_potential_energy, kinetic_energy, mechanical_energy};
 pub use forces::{
     ModeSwitch, apply_force_elements, force_element_outputs, force_element_roots,
-    handle_force_events, handle_force_switches, init_force_modes,
+    handle_force_switches, init_force_modes,
 };
 pub use forward_dynamics::{ForwardDynamicsError, consistent_accelerations, forward_dynamics};
 pub use jacobian::{body_jacobian, constraint_jacobian, generalized_forces};
