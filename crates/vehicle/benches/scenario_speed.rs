@@ -116,7 +116,8 @@
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
 //! 10 m/s, `comfort10` only that), and add `baseline` to run loading, curve and comfort first
-//! with a restart at every valve switch.
+//! with a restart at every valve switch, and dqq and leak first with 4 Newton iterations per
+//! step.
 
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::comfort_run::{ComfortRunScenario, run_comfort};
@@ -173,43 +174,62 @@ fn main() {
     let want = |p: &str| args.is_empty() || args.iter().any(|a| a == p);
     let spec = VehicleSpec::from_file(Path::new(&root("vehicles/metro_reference.toml")))
         .expect("reference vehicle");
+    // `baseline`: the standing car (dqq, leak) also runs first with IDA's 4 Newton iterations
+    // per step (the behaviour before `DqqScenario::max_newton_iters`)
+    let baseline = args.iter().any(|a| a == "baseline");
+    let newton_variants: &[(Option<usize>, &str)] = if baseline {
+        &[(Some(4), " [4 Newton]"), (None, "")]
+    } else {
+        &[(None, "")]
+    };
     if want("dqq") {
         for (label, circuit, reference) in [
             ("dqq all valves", CircuitEdits::default(), 0.422),
             ("dqq no valves", CircuitEdits::no_valves(), 0.158),
         ] {
-            let sc = DqqScenario {
-                circuit,
-                ..Default::default()
-            };
-            match DqqSetup::new(&spec, &sc).and_then(|s| s.run(&mut |_, _| Ok(()))) {
-                Ok(r) => line(
-                    label,
-                    r.t_end_s,
-                    r.wall_time_s,
-                    &format!("ΔQ/Q max {:.4} (main: {reference})", r.dqq_max),
-                    &r.stats,
+            for &(iters, tag) in newton_variants {
+                let default = DqqScenario::default();
+                let sc = DqqScenario {
+                    circuit: circuit.clone(),
+                    max_newton_iters: iters.unwrap_or(default.max_newton_iters),
+                    ..default
+                };
+                let label = format!("{label}{tag}");
+                match DqqSetup::new(&spec, &sc).and_then(|s| s.run(&mut |_, _| Ok(()))) {
+                    Ok(r) => line(
+                        &label,
+                        r.t_end_s,
+                        r.wall_time_s,
+                        &format!("ΔQ/Q max {:.5} (main: {reference})", r.dqq_max),
+                        &r.stats,
+                    ),
+                    Err(e) => println!("{label}: failed: {e}"),
+                }
+            }
+        }
+    }
+    if want("leak") {
+        for &(iters, tag) in newton_variants {
+            let mut sc = LeakScenario::default();
+            if let Some(n) = iters {
+                sc.car.max_newton_iters = n;
+            }
+            let label = format!("leak C = 1e-9{tag}");
+            match run_leak(&spec, &sc) {
+                Ok(p) => line(
+                    &label,
+                    p.run.t_end_s,
+                    p.run.wall_time_s,
+                    &format!("unloading {:.5}, regime {:?}", p.unloading, p.regime),
+                    &p.run.stats,
                 ),
                 Err(e) => println!("{label}: failed: {e}"),
             }
         }
     }
-    if want("leak") {
-        let sc = LeakScenario::default();
-        match run_leak(&spec, &sc) {
-            Ok(p) => line(
-                "leak C = 1e-9",
-                p.run.t_end_s,
-                p.run.wall_time_s,
-                &format!("unloading {:.4}, regime {:?}", p.unloading, p.regime),
-                &p.run.stats,
-            ),
-            Err(e) => println!("leak: failed: {e}"),
-        }
-    }
     // `baseline`: each of loading, curve and comfort also runs first with a restart of the
     // integrator at every valve switch (the behaviour before `EventAction::ContinueSwitched`)
-    let variants: &[(bool, &str)] = if args.iter().any(|a| a == "baseline") {
+    let variants: &[(bool, &str)] = if baseline {
         &[(true, " [restart]"), (false, "")]
     } else {
         &[(false, "")]

@@ -213,6 +213,26 @@ pub struct DqqScenario {
     /// Factor on `atol_mechanics` for the wheelset velocities (default 100, as the running
     /// car): their modes on the contact stiffness are the fastest of the car.
     pub wheelset_rate_atol_factor: f64,
+    /// Factor on `atol_mechanics` for the bogie velocities (bodies named `bogie…`; default
+    /// 10, as the other velocities). Between 10 and 30 s of the all-valves twist test (the
+    /// front-left safety valve and the front differential valve cycling) the front bogie's
+    /// longitudinal velocity holds 50–77 % of the error sums and the steps are 4–5 ms; at 100
+    /// (1e-5 m/s) the 60 s run takes 17 % fewer steps (5972 → 4974) but 14 % more model
+    /// Jacobians (125 → 142, the larger steps fail Newton more often with a stale matrix), the
+    /// residual count falls by 1.5 % only and the wheelset pitch velocities take over the
+    /// error test; 1000 (with the wheelset velocities at 1e-4) fails Newton 565 times and moves
+    /// ΔQ/Q max to 0.5258. So the default stays.
+    pub bogie_rate_atol_factor: f64,
+    /// Newton iterations per step before the step counts as a convergence failure (IDA's
+    /// default is 4). Every valve switch (134 in the 60 s all-valves run) opens or closes one
+    /// flow element, whose terms the kept model Jacobian (`keep_jacobian_across_events`) then
+    /// lacks: the modified Newton iteration still contracts (rate < 0.9) but needs more than
+    /// four corrections, and at four the step was retried with a fresh finite-difference
+    /// Jacobian (100 residuals and a factorisation) at nearly every switch. The convergence
+    /// test itself is unchanged, so the accepted solutions are as accurate as before. Default
+    /// 8: all valves 125 → 67 Jacobians, 25 298 → 19 068 residuals (Newton + FD), ΔQ/Q max
+    /// 0.4218 → 0.4217; (6, 10, 12, 16 iterations: 22 442, 19 951, 21 289, 20 739 residuals).
+    pub max_newton_iters: usize,
     /// Absolute tolerance of the contact multipliers, N (default 1e-3; the wheel loads are
     /// about 40 kN, so their relative tolerance governs).
     pub atol_multipliers_n: f64,
@@ -244,6 +264,8 @@ impl Default for DqqScenario {
             atol_mechanics: 1e-7,
             velocity_atol_factor: 10.0,
             wheelset_rate_atol_factor: 100.0,
+            bogie_rate_atol_factor: 10.0,
+            max_newton_iters: 8,
             atol_multipliers_n: 1e-3,
             orifice_dp_small_pa: Some(40.0),
         }
@@ -259,6 +281,7 @@ impl DqqScenario {
             ("atol_mechanics", self.atol_mechanics),
             ("velocity_atol_factor", self.velocity_atol_factor),
             ("wheelset_rate_atol_factor", self.wheelset_rate_atol_factor),
+            ("bogie_rate_atol_factor", self.bogie_rate_atol_factor),
             ("atol_multipliers_n", self.atol_multipliers_n),
         ];
         for (n, v) in pos {
@@ -270,6 +293,12 @@ impl DqqScenario {
             && !(v.is_finite() && v > 0.0)
         {
             return Err(format!("orifice_dp_small_pa = {v} must be finite and > 0"));
+        }
+        if !(1..=50).contains(&self.max_newton_iters) {
+            return Err(format!(
+                "max_newton_iters = {} must be in 1 … 50",
+                self.max_newton_iters
+            ));
         }
         if !(self.rig_start_s.is_finite()
             && self.rig_start_s >= 0.0
@@ -349,6 +378,17 @@ pub enum DqqError {
     },
 }
 
+/// Cumulative solver counters at one sample time of a standing-car run.
+#[derive(Clone, Debug)]
+pub struct DqqProgress {
+    /// Sample time, s.
+    pub t_s: f64,
+    /// Solver counters up to `t_s`.
+    pub stats: SolverStats,
+    /// Error sums per unknown up to `t_s` (`SolverProfile::error_share`).
+    pub error_share: Vec<f64>,
+}
+
 /// Summary of a standing-car run.
 #[derive(Clone, Debug)]
 pub struct DqqRun {
@@ -380,6 +420,13 @@ pub struct DqqRun {
     pub profile: SolverProfile,
     /// Unknown names (index as in [`SolverProfile::worst_error_components`]).
     pub unknown_names: Vec<String>,
+    /// Names of the root functions (`Dae::root_names`), indexed as
+    /// `SolverStats::root_firings`.
+    pub root_names: Vec<String>,
+    /// Solver counters and error sums at every sample time after the first (cumulative):
+    /// where in the run the steps, Jacobians and failures go, and which unknowns set the
+    /// step there.
+    pub progress: Vec<DqqProgress>,
     /// Wall time of the integration (equilibrium excluded), s.
     pub wall_time_s: f64,
     /// Time reached, s.
@@ -680,6 +727,12 @@ impl DqqSetup {
         for start in [layout.mu, layout.lambda] {
             atol[start..start + nc].fill(sc.atol_multipliers_n);
         }
+        let atol_bogie = sc.atol_mechanics * sc.bogie_rate_atol_factor;
+        for k in 0..nv {
+            if model.tree().coordinate_name(k).starts_with("bogie") {
+                atol[layout.v + k] = atol_bogie;
+            }
+        }
         let atol_ws = sc.atol_mechanics * sc.wheelset_rate_atol_factor;
         for w in &dae.vehicle().wheelsets {
             let prefix = format!("{}.", model.tree().body(w.body).name);
@@ -707,6 +760,7 @@ impl DqqSetup {
         // Jacobians, ΔQ/Q max the same to 1e-4)
         opts.keep_jacobian_across_events = true;
         opts.max_jacobian_age = 1000;
+        opts.max_newton_iters = sc.max_newton_iters;
         let fail = |t: f64| {
             move |e: pneumetro_dae::SolverError| DqqError::Solver {
                 t,
@@ -736,6 +790,7 @@ impl DqqSetup {
         let mut per_wheel = vec![0.0f64; nw];
         let (mut dqq_max, mut dqq_t) = (0.0f64, 0.0);
         let n_out = (sc.t_end_s / sc.output_interval_s).round().max(1.0) as usize;
+        let mut progress = Vec::with_capacity(n_out);
         let start = Instant::now();
         let mut next_corner = 0;
         // the next corner is a stop time from the start, so that no step (which may run ahead
@@ -766,6 +821,11 @@ impl DqqSetup {
             if solver.t() < t_out - 1e-12 {
                 solver.solve_to(t_out).map_err(fail(solver.t()))?;
             }
+            progress.push(DqqProgress {
+                t_s: t_out,
+                stats: solver.stats(),
+                error_share: solver.profile().error_share.clone(),
+            });
             let y = solver.y().to_vec();
             self.record(t_out, &y, &mut ws, &mut row, &mut circuit_log)?;
             for (m, v) in per_wheel.iter_mut().zip(&row[dqq_cols.clone()]) {
@@ -796,6 +856,8 @@ impl DqqSetup {
             stats: solver.stats(),
             profile: solver.profile().clone(),
             unknown_names: dae.unknown_names(),
+            root_names: dae.root_names(),
+            progress,
             wall_time_s: wall,
             t_end_s: sc.t_end_s,
         })
