@@ -113,6 +113,46 @@
 //! same within 5 % (dqq all valves 71.7/71.1 → 68.2/68.2×, no valves 266/268 → 255/285×,
 //! leak 671/691 → 667/696×, loading 199/205 → 182/200×).
 
+//! ΔQ/Q all valves, where the work goes and Newton iterations (`--example dqq_solver_study`
+//! prints the split below per 5 s of simulated time, with the root firings). Profile of the
+//! 60 s all-valves run on main (commit 262bacd; 5972 steps, 25 298 residuals of which 12 500
+//! in 125 finite-difference Jacobians of 100 colours, 311 LU, 7309 root evaluations, 134
+//! valve switches: front-left safety valve 20, rear-right safety valve 65, front differential
+//! valve 36, rear 9, one per levelling-valve edge), callgrind Ir of the integration
+//! (`DqqSetup::run`, 4.27 G; the set-up, mostly the contact-geometry tables, is another
+//! 3.6 G): residuals of the Newton iteration 31 %, finite-difference Jacobians 27 %, LU
+//! solves 18 %, LU factorisations 11 %, root search 6 %, recording of the 600 samples 1 %;
+//! inside a residual (95 k Ir) the multibody and wheel/rail part dominates and the circuit
+//! (`Circuit::residual`) takes 7 %, so the circuit's arithmetic is not where the valves cost.
+//! The steps go to 10–30 s (3940 of the 5972, 4–5 ms each), while the front-left corner
+//! performs the safety-valve relaxation cycle (lever −5 → −16 mm, period ≈ 1.4 s, wheel
+//! load 22–25 kN): there the front bogie's longitudinal velocity holds 50–77 % of the error
+//! sums. The car rolls at about 0.9 mm/s (bogie and wheelsets, wheelset spin 2e-3 rad/s: pure
+//! rolling meets no creep force at rest) and the front bogie rings longitudinally against its
+//! wheelsets at ±5e-5 m/s (period 20–40 ms), a lightly damped mode the integrator resolves;
+//! without safety valves these 20 s take 944 steps instead of 3940. Loosening the
+//! tolerances of that mode does not pay: bogie velocities at 1e-5 m/s give 17 % fewer steps
+//! but 14 % more Jacobians; longitudinal and spin velocities at 1e-4 with their coordinates
+//! at 1e-6 or 1e-5 fail Newton 30–52 times and need more Jacobians (the wheelset spin
+//! velocities take over the error test). What the valves do cost directly is one model
+//! Jacobian per switch: after a switch the kept matrix lacks the opened element's terms and
+//! Newton's 4 corrections did not reach the tolerance, so the step was retried with a fresh
+//! Jacobian. With 8 corrections (`DqqScenario::max_newton_iters`; same convergence test),
+//! alternated on one core (`-- baseline dqq leak`, `[4 Newton]` = before), load average 2.2:
+//!
+//! - dqq all valves: 73.4× → 88.0× (0.82 → 0.68 s; 5972 → 5792 steps, 125 → 67 Jacobians,
+//!   12 500 → 6700 FD residuals, 311 → 249 LU); ΔQ/Q max 0.42176 → 0.42172; integration
+//!   callgrind Ir 4.27 G → 3.56 G (−17 %); the example binaries of the two builds alternated
+//!   three times under a load average of 3.4: integration 1.02/1.04/1.16 s → 1.00/0.79/0.94 s;
+//! - dqq no valves: 253× → 309× (31 → 26 Jacobians, 6299 → 6014 residuals); ΔQ/Q max 0.15809
+//!   both;
+//! - leak C = 1e-9: the same counters (2 Jacobians), unloading 0.01261 both.
+//!
+//! The target of 100× with all valves in the host's slow state is not reached by this: the
+//! remaining cost is the 10–30 s ringing of the rolling car (steps) and the Jacobians' 100
+//! colours, where a DSATUR colouring of the same pattern (n 128, nnz 2376, densest row 50)
+//! needs 50.
+
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
 //! 10 m/s, `comfort10` only that), and add `baseline` to run loading, curve and comfort first
