@@ -3,6 +3,7 @@
 use crate::constraints::{MAX_ROW_TERMS, RowTerm};
 use crate::model::{BodyId, BodyPoint, MAX_JOINT_DOF, Model, ProbeId};
 use crate::spatial::{Force, Motion, Pose, SpatialInertia, Vec3};
+use crate::track::TrackFrameState;
 use nalgebra::DMatrix;
 
 /// Configuration- and velocity-dependent quantities of every body (index 0 = ground), written
@@ -97,6 +98,24 @@ pub struct Data {
     pub modes: Vec<i8>,
     /// Force-element outputs (see [`Model::output_names`]).
     pub outputs: Vec<f64>,
+    /// Per body, the track frame its track joint was last evaluated at (see
+    /// [`TrackFrameMemo`]); `None` for the other bodies and before the first evaluation.
+    pub(crate) track_frames: Vec<Option<TrackFrameMemo>>,
+}
+
+/// The track frame of a track-following body at one abscissa, kept between
+/// [`crate::forward_kinematics`] calls: the Newton iterations and finite-difference columns of
+/// one integrator step share the time, hence the abscissa, so the track is sampled once per
+/// step. The key is the abscissa's bit pattern and the track's address, so a hit returns the
+/// bits a fresh evaluation would give.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct TrackFrameMemo {
+    /// Address of the track geometry the frame was sampled from.
+    pub track: usize,
+    /// Bit pattern of s + offset, m.
+    pub s_bits: u64,
+    /// The frame [`TrackFrameState::from_sample`] gave.
+    pub state: TrackFrameState,
 }
 
 impl Data {
@@ -121,6 +140,7 @@ impl Data {
             con_nterms: vec![0; nc],
             modes: vec![0; model.n_modes()],
             outputs: vec![0.0; model.n_outputs()],
+            track_frames: vec![None; nb],
         }
     }
 

@@ -1,9 +1,10 @@
 //! Forward kinematics: poses, twists and velocity-product accelerations of every body.
 
-use crate::data::Data;
+use crate::data::{Data, TrackFrameMemo};
 use crate::model::{Joint, Model};
 use crate::spatial::Motion;
 use crate::track::TrackFrameState;
+use std::sync::Arc;
 
 /// Computes, for time `t`, coordinates `q` and velocities `v` (length nv), each body's pose,
 /// twist v_i = X v_λ + S q̇ and bias c_i = c_J + v_i × v_J (RBDA Table 5.1). Track joints take
@@ -13,13 +14,30 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, t: f64, q: &[f64], v: 
     debug_assert_eq!(q.len(), model.nv());
     debug_assert_eq!(v.len(), model.nv());
     let (s, sd, sdd) = model.progression.at(t);
-    let kin = &mut data.kin;
+    let Data {
+        kin, track_frames, ..
+    } = data;
     kin.t = t;
     kin.s = [s, sd, sdd];
+    // the track frames depend on t only: the memo skips the track sampling for the Newton
+    // iterations and finite-difference columns at the time of the previous call
+    let track_id = Arc::as_ptr(&model.track) as *const () as usize;
     for (i, body) in model.tree.bodies().iter().enumerate().skip(1) {
         let (joint_m_child, s_cols, v_j, c_j) = match body.joint {
             Joint::Track { offset_m } => {
-                let st = TrackFrameState::from_sample(&model.track.sample(s + offset_m));
+                let s_body = s + offset_m;
+                let st = match track_frames[i] {
+                    Some(m) if m.track == track_id && m.s_bits == s_body.to_bits() => m.state,
+                    _ => {
+                        let state = TrackFrameState::from_sample(&model.track.sample(s_body));
+                        track_frames[i] = Some(TrackFrameMemo {
+                            track: track_id,
+                            s_bits: s_body.to_bits(),
+                            state,
+                        });
+                        state
+                    }
+                };
                 (
                     st.world_m_track,
                     [Motion::ZERO; 6],

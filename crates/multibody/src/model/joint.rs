@@ -97,9 +97,10 @@ impl Joint {
                 let a = Vec3::new(q[3], q[4], q[5]);
                 let pd = Vec3::new(qd[0], qd[1], qd[2]);
                 let ad = Vec3::new(qd[3], qd[4], qd[5]);
-                let rot = sequence.rotation(&a);
+                let kin = sequence.kinematics(&a, &ad);
+                let rot = kin.rotation;
                 let rt = rot.transpose();
-                let e = sequence.rate_matrix(&a);
+                let e = kin.rate_matrix;
                 for k in 0..3 {
                     out.s[k] = Motion::new(Vec3::zeros(), rt.column(k).into_owned());
                     out.s[3 + k] = Motion::new(e.column(k).into_owned(), Vec3::zeros());
@@ -108,7 +109,7 @@ impl Joint {
                 let vl = rt * pd;
                 out.joint_m_child = Pose::new(rot, p);
                 out.v_j = Motion::new(w, vl);
-                out.c_j = Motion::new(sequence.rate_matrix_derivative(&a, &ad), -w.cross(&vl));
+                out.c_j = Motion::new(kin.rate_matrix_derivative, -w.cross(&vl));
             }
             Joint::Revolute { axis } => {
                 let rot: Mat3 =

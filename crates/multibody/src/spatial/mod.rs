@@ -14,7 +14,7 @@ pub use force::Force;
 pub use inertia::SpatialInertia;
 pub use motion::Motion;
 pub use pose::Pose;
-pub use rotation::{RotationSequence, cardan_xyz, rot_x, rot_y, rot_z, skew};
+pub use rotation::{CardanKinematics, RotationSequence, cardan_xyz, rot_x, rot_y, rot_z, skew};
 
 /// 3-vector of f64 (SI units as documented at each use).
 pub type Vec3 = nalgebra::Vector3<f64>;

@@ -82,6 +82,43 @@ impl RotationSequence {
     }
 }
 
+/// The three quantities a Cardan joint needs at angles `a` (rad) and rates `ad` (rad/s), from
+/// one sine and cosine per angle: parent_R_child ([`RotationSequence::rotation`]), E(a)
+/// ([`RotationSequence::rate_matrix`]) and Ė ȧ ([`RotationSequence::rate_matrix_derivative`]),
+/// each the same bits as the separate call.
+#[derive(Clone, Copy, Debug)]
+pub struct CardanKinematics {
+    /// parent_R_child.
+    pub rotation: Mat3,
+    /// E(a), ω = E ȧ in child coordinates.
+    pub rate_matrix: Mat3,
+    /// Ė ȧ, child coordinates, rad/s².
+    pub rate_matrix_derivative: Vec3,
+}
+
+impl RotationSequence {
+    /// [`CardanKinematics`] at angles `a` and rates `ad`.
+    pub fn kinematics(&self, a: &Vec3, ad: &Vec3) -> CardanKinematics {
+        let [i, j, k] = self.0;
+        let (ri, rj, rk) = (rot_axis(i, a.x), rot_axis(j, a.y), rot_axis(k, a.z));
+        let rotation = ri * rj * rk;
+        let (ek, ej) = (unit(k), unit(j));
+        let rk_t = rk.transpose();
+        let rj_t = rj.transpose();
+        let rj_ei = rj_t * unit(i);
+        let c1 = rk_t * rj_ei;
+        let c2 = rk_t * ej;
+        let rate_matrix = Mat3::from_columns(&[c1, c2, ek]);
+        let dc1 = -ek.cross(&c1) * ad.z - rk_t * ej.cross(&rj_ei) * ad.y;
+        let dc2 = -ek.cross(&c2) * ad.z;
+        CardanKinematics {
+            rotation,
+            rate_matrix,
+            rate_matrix_derivative: dc1 * ad.x + dc2 * ad.y,
+        }
+    }
+}
+
 fn unit(axis: usize) -> Vec3 {
     let mut e = Vec3::zeros();
     e[axis] = 1.0;
@@ -93,5 +130,36 @@ fn rot_axis(axis: usize, a: f64) -> Mat3 {
         0 => rot_x(a),
         1 => rot_y(a),
         _ => rot_z(a),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shared-trigonometry path must give the separate calls' bits (the residual of the
+    /// running car depends on it being the same arithmetic).
+    #[test]
+    fn cardan_kinematics_is_bitwise_the_separate_calls() {
+        let angles = [
+            Vec3::new(0.013, -0.27, 1.9),
+            Vec3::new(-2.5, 0.0011, -0.4),
+            Vec3::new(1e-9, 3.1, -7.3),
+        ];
+        let rates = [Vec3::new(0.3, -1.2, 45.0), Vec3::new(-0.01, 0.02, 0.0)];
+        for seq in [
+            RotationSequence::XYZ,
+            RotationSequence::XZY,
+            RotationSequence([2, 0, 1]),
+        ] {
+            for a in &angles {
+                for ad in &rates {
+                    let k = seq.kinematics(a, ad);
+                    assert_eq!(k.rotation, seq.rotation(a));
+                    assert_eq!(k.rate_matrix, seq.rate_matrix(a));
+                    assert_eq!(k.rate_matrix_derivative, seq.rate_matrix_derivative(a, ad));
+                }
+            }
+        }
     }
 }
