@@ -1,6 +1,7 @@
 //! One comfort run (ORE B176 low track, FASTSIM, reference car) of a chosen length, printing
-//! the solver counters, the wall-time split and the a_w z at the three floor points: a short
-//! case to profile the running car's residual with callgrind or perf.
+//! the solver counters, the wall-time split, the a_w z at the three floor points and a bitwise
+//! fingerprint of every floor sample: a short case to profile the running car's residual with
+//! callgrind or perf, and to check that a speed change leaves the results bit for bit alone.
 //!
 //! `cargo run --release -p pneumetro-vehicle --example comfort_profile -- [duration_s] [speed_m_per_s]`
 //! (defaults 15 s after the 5 s warm-up, 20 m/s).
@@ -34,6 +35,16 @@ fn main() {
         warm_up_s: sc.warm_up_s,
         ..Default::default()
     };
+    // a bitwise fingerprint of every floor-sensor sample, to compare builds
+    let mut fingerprint = 0u64;
+    for s in &series {
+        for axis in &s.xyz_m_per_s2 {
+            for a in axis {
+                fingerprint = fingerprint.rotate_left(5) ^ a.to_bits();
+            }
+        }
+    }
+    println!("floor samples fingerprint {fingerprint:016x}");
     for s in &series {
         let z: Vec<f64> = s.xyz_m_per_s2[2].iter().map(|a| a - g).collect();
         let a = pneumetro_comfort::metrics::evaluate_axis(
@@ -45,7 +56,7 @@ fn main() {
         )
         .map(|m| m.a_w_m_s2)
         .unwrap_or(f64::NAN);
-        println!("a_w z {} {a:.6} m/s²", s.name);
+        println!("a_w z {} {a:.9} m/s²", s.name);
     }
     println!(
         "{:.1} × real time ({:.0} s in {:.2} s); {}",

@@ -11,7 +11,7 @@ use pneumetro_multibody::mechanics::{
 };
 use pneumetro_multibody::{
     BodyId, Data, ModeSwitch, consistent_accelerations, force_element_roots, forward_kinematics,
-    handle_force_switches,
+    forward_kinematics_of, handle_force_switches,
 };
 
 /// Mutable per-run data of a [`VehicleDae`].
@@ -43,6 +43,10 @@ pub struct VehicleDae<S: Secondary> {
     kinds: Vec<VarKind>,
     pattern: Pattern,
     n_mech_roots: usize,
+    /// Per body, whether the root functions read it (the bodies of the bellows and lever
+    /// probes and of the force elements with roots, with their ancestors): the root
+    /// functions run the kinematics of these bodies only.
+    root_bodies: Vec<bool>,
     restart_on_continuous_switches: bool,
 }
 
@@ -111,6 +115,26 @@ impl<S: Secondary> VehicleDae<S> {
             }
         }
         let n_mech_roots = model.n_roots();
+        let root_bodies = {
+            let probes = model.probes();
+            let probe_bodies = |id: pneumetro_multibody::ProbeId| {
+                let p = &probes[id.0];
+                [p.a.body, p.b.body]
+            };
+            let mut bodies: Vec<BodyId> = vehicle
+                .air_springs
+                .iter()
+                .map(|a| a.probe)
+                .chain(vehicle.levers.iter().map(|l| l.probe))
+                .flat_map(probe_bodies)
+                .collect();
+            for f in model.forces() {
+                if f.num_roots() > 0 {
+                    bodies.extend(f.bodies());
+                }
+            }
+            model.tree().kinematic_support(&bodies)
+        };
         Self {
             pattern: b.build(),
             vehicle,
@@ -119,6 +143,7 @@ impl<S: Secondary> VehicleDae<S> {
             sec_offset,
             kinds,
             n_mech_roots,
+            root_bodies,
             restart_on_continuous_switches: false,
         }
     }
@@ -280,7 +305,7 @@ impl<S: Secondary> Dae for VehicleDae<S> {
     fn roots(&self, t: f64, y: &[f64], _yp: &[f64], ws: &mut Self::Workspace, g: &mut [f64]) {
         let model = &self.vehicle.model;
         let (q, v, _, lambda) = self.layout.split(model, y);
-        forward_kinematics(model, &mut ws.data, t, q, v);
+        forward_kinematics_of(model, &mut ws.data, t, q, v, &self.root_bodies);
         self.read_ports(ws);
         let (gm, gs) = g.split_at_mut(self.n_mech_roots);
         force_element_roots(model, &ws.data, t, &ws.inputs, lambda, gm);

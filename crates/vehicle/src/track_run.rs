@@ -16,7 +16,9 @@ use crate::secondary::{PneumaticOptions, PneumaticSecondary};
 use crate::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
 use pneumetro_dae::{Dae, SolverOptions, SolverProfile, SolverStats, Tolerance};
 use pneumetro_multibody::track::Progression;
-use pneumetro_multibody::{body_accelerations, crba, force_element_outputs, point_acceleration};
+use pneumetro_multibody::{
+    body_accelerations, crba, force_element_outputs, forward_kinematics_of, point_acceleration,
+};
 use pneumetro_track::Track;
 use pneumetro_wheelrail::contact::{ContactSettings, WheelsetContactModel};
 use pneumetro_wheelrail::{
@@ -310,6 +312,9 @@ pub struct TrackRunSetup {
     yp0: Vec<f64>,
     channels: Vec<(String, String)>,
     probes: Probes,
+    /// Per body, whether the floor sensors read it (their bodies and ancestors): the
+    /// sensor-only samples run the kinematics of these bodies only.
+    sensor_bodies: Vec<bool>,
 }
 
 /// Summary quantities of a run.
@@ -443,6 +448,11 @@ impl TrackRunSetup {
         for c in dae.secondary().circuit().log_channels() {
             channels.push((c.name.clone(), c.unit.to_string()));
         }
+        let sensor_bodies = {
+            let vehicle = dae.vehicle();
+            let bodies: Vec<_> = vehicle.sensors.iter().map(|s| s.point.body).collect();
+            vehicle.model.tree().kinematic_support(&bodies)
+        };
         Ok(Self {
             dae,
             scenario: sc.clone(),
@@ -451,6 +461,7 @@ impl TrackRunSetup {
             yp0,
             channels,
             probes,
+            sensor_bodies,
         })
     }
 
@@ -546,7 +557,10 @@ impl TrackRunSetup {
         ws: &mut <VehicleDae<PneumaticSecondary> as Dae>::Workspace,
         row: &mut Vec<f64>,
     ) -> Result<(), TrackRunError> {
-        self.ports_at(t, y, ws)?;
+        // the sensors read the kinematics of their bodies only (no ports, no forces)
+        let model = &self.dae.vehicle().model;
+        let (q, v, _, _) = self.dae.layout().split(model, y);
+        forward_kinematics_of(model, &mut ws.data, t, q, v, &self.sensor_bodies);
         row.clear();
         self.push_sensors(yp, ws, row);
         Ok(())

@@ -10,6 +10,34 @@ use std::sync::Arc;
 /// twist v_i = X v_λ + S q̇ and bias c_i = c_J + v_i × v_J (RBDA Table 5.1). Track joints take
 /// the pose of the track frame at s(t) + offset with twist ṡ ξ(s) and bias s̈ ξ + ṡ² ξ'(s).
 pub fn forward_kinematics(model: &Model, data: &mut Data, t: f64, q: &[f64], v: &[f64]) {
+    kinematics_of(model, data, t, q, v, None);
+}
+
+/// [`forward_kinematics`] of the bodies marked in `needed` only (one flag per body, closed
+/// under the parent: [`crate::model::Tree::kinematic_support`]); the other bodies keep the
+/// values of the previous call. The marked bodies get the same bits as from
+/// [`forward_kinematics`]. For evaluations that read a few bodies (root functions on the
+/// suspension stroke, floor sensors).
+pub fn forward_kinematics_of(
+    model: &Model,
+    data: &mut Data,
+    t: f64,
+    q: &[f64],
+    v: &[f64],
+    needed: &[bool],
+) {
+    debug_assert_eq!(needed.len(), model.tree.len());
+    kinematics_of(model, data, t, q, v, Some(needed));
+}
+
+fn kinematics_of(
+    model: &Model,
+    data: &mut Data,
+    t: f64,
+    q: &[f64],
+    v: &[f64],
+    needed: Option<&[bool]>,
+) {
     debug_assert!(data.fits(model));
     debug_assert_eq!(q.len(), model.nv());
     debug_assert_eq!(v.len(), model.nv());
@@ -23,7 +51,10 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, t: f64, q: &[f64], v: 
     // iterations and finite-difference columns at the time of the previous call
     let track_id = Arc::as_ptr(&model.track) as *const () as usize;
     for (i, body) in model.tree.bodies().iter().enumerate().skip(1) {
-        let (joint_m_child, s_cols, v_j, c_j) = match body.joint {
+        if needed.is_some_and(|n| !n[i]) {
+            continue;
+        }
+        let (joint_m_child, v_j, c_j) = match body.joint {
             Joint::Track { offset_m } => {
                 let s_body = s + offset_m;
                 let st = match track_frames[i] {
@@ -38,17 +69,17 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, t: f64, q: &[f64], v: 
                         state
                     }
                 };
+                kin.s_cols[i] = [Motion::ZERO; 6];
                 (
                     st.world_m_track,
-                    [Motion::ZERO; 6],
                     st.xi * sd,
                     st.xi * sdd + st.dxi * (sd * sd),
                 )
             }
             joint => {
                 let r = body.v_offset..body.v_offset + body.nv;
-                let m = joint.motion(&q[r.clone()], &v[r]);
-                (m.joint_m_child, m.s, m.v_j, m.c_j)
+                // the motion subspace goes straight into the workspace
+                joint.motion_into(&q[r.clone()], &v[r], &mut kin.s_cols[i])
             }
         };
         let parent_m_body = body.parent_m_joint * joint_m_child;
@@ -58,7 +89,6 @@ pub fn forward_kinematics(model: &Model, data: &mut Data, t: f64, q: &[f64], v: 
         kin.parent_m_body[i] = parent_m_body;
         kin.world_m_body[i] = world;
         kin.v[i] = vi;
-        kin.s_cols[i] = s_cols;
         kin.c[i] = c_j + vi.cross_motion(&v_j);
     }
 }

@@ -20,5 +20,5 @@ pub use forces::{
 };
 pub use forward_dynamics::{ForwardDynamicsError, consistent_accelerations, forward_dynamics};
 pub use jacobian::{body_jacobian, constraint_jacobian, generalized_forces};
-pub use kinematics::forward_kinematics;
+pub use kinematics::{forward_kinematics, forward_kinematics_of};
 pub use rnea::rnea;

@@ -89,9 +89,29 @@ impl Joint {
     /// Kinematics of a joint with coordinates `q` and rates `qd` (length [`Joint::nv`]).
     /// The track joint is evaluated by the kinematics pass (it needs the track), not here.
     pub fn motion(&self, q: &[f64], qd: &[f64]) -> JointMotion {
-        let mut out = JointMotion::default();
+        let mut s = [Motion::ZERO; MAX_JOINT_DOF];
+        let (joint_m_child, v_j, c_j) = self.motion_into(q, qd, &mut s);
+        JointMotion {
+            joint_m_child,
+            s,
+            v_j,
+            c_j,
+        }
+    }
+
+    /// [`Joint::motion`] with the motion subspace written into `s` (all [`MAX_JOINT_DOF`]
+    /// columns, unused ones zero); returns the joint transform, v_J and c_J.
+    pub fn motion_into(
+        &self,
+        q: &[f64],
+        qd: &[f64],
+        s: &mut [Motion; MAX_JOINT_DOF],
+    ) -> (Pose, Motion, Motion) {
         match *self {
-            Joint::Track { .. } | Joint::Fixed => {}
+            Joint::Track { .. } | Joint::Fixed => {
+                *s = [Motion::ZERO; MAX_JOINT_DOF];
+                (Pose::default(), Motion::default(), Motion::default())
+            }
             Joint::Cardan { sequence } => {
                 let p = Vec3::new(q[0], q[1], q[2]);
                 let a = Vec3::new(q[3], q[4], q[5]);
@@ -102,28 +122,37 @@ impl Joint {
                 let rt = rot.transpose();
                 let e = kin.rate_matrix;
                 for k in 0..3 {
-                    out.s[k] = Motion::new(Vec3::zeros(), rt.column(k).into_owned());
-                    out.s[3 + k] = Motion::new(e.column(k).into_owned(), Vec3::zeros());
+                    s[k] = Motion::new(Vec3::zeros(), rt.column(k).into_owned());
+                    s[3 + k] = Motion::new(e.column(k).into_owned(), Vec3::zeros());
                 }
                 let w = e * ad;
                 let vl = rt * pd;
-                out.joint_m_child = Pose::new(rot, p);
-                out.v_j = Motion::new(w, vl);
-                out.c_j = Motion::new(kin.rate_matrix_derivative, -w.cross(&vl));
+                (
+                    Pose::new(rot, p),
+                    Motion::new(w, vl),
+                    Motion::new(kin.rate_matrix_derivative, -w.cross(&vl)),
+                )
             }
             Joint::Revolute { axis } => {
                 let rot: Mat3 =
                     Rotation3::from_axis_angle(&Unit::new_unchecked(axis), q[0]).into_inner();
-                out.joint_m_child = Pose::new(rot, Vec3::zeros());
-                out.s[0] = Motion::new(axis, Vec3::zeros());
-                out.v_j = out.s[0] * qd[0];
+                *s = [Motion::ZERO; MAX_JOINT_DOF];
+                s[0] = Motion::new(axis, Vec3::zeros());
+                (
+                    Pose::new(rot, Vec3::zeros()),
+                    s[0] * qd[0],
+                    Motion::default(),
+                )
             }
             Joint::Prismatic { axis } => {
-                out.joint_m_child = Pose::translation(axis * q[0]);
-                out.s[0] = Motion::new(Vec3::zeros(), axis);
-                out.v_j = out.s[0] * qd[0];
+                *s = [Motion::ZERO; MAX_JOINT_DOF];
+                s[0] = Motion::new(Vec3::zeros(), axis);
+                (
+                    Pose::translation(axis * q[0]),
+                    s[0] * qd[0],
+                    Motion::default(),
+                )
             }
         }
-        out
     }
 }

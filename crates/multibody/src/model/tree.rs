@@ -330,6 +330,22 @@ impl Tree {
             k = self.bodies[k.0].parent;
         }
     }
+    /// Per body, whether it is one of `bodies` or an ancestor of one of them: the bodies
+    /// [`crate::forward_kinematics_of`] must evaluate for the kinematics of `bodies`.
+    pub fn kinematic_support(&self, bodies: &[BodyId]) -> Vec<bool> {
+        let mut needed = vec![false; self.bodies.len()];
+        for &b in bodies {
+            let mut k = b;
+            while !needed[k.0] {
+                needed[k.0] = true;
+                if k == BodyId::GROUND {
+                    break;
+                }
+                k = self.bodies[k.0].parent;
+            }
+        }
+        needed
+    }
     /// Coordinates whose motion moves body `b` (the joints on its path to the ground), sorted.
     pub fn supporting_dofs(&self, b: BodyId) -> Vec<usize> {
         let mut out = Vec::new();
