@@ -113,6 +113,38 @@
 //! same within 5 % (dqq all valves 71.7/71.1 → 68.2/68.2×, no valves 266/268 → 255/285×,
 //! leak 671/691 → 667/696×, loading 199/205 → 182/200×).
 
+//! Running-car residual. Where the instructions of a comfort run go (callgrind, `--example
+//! comfort_profile -- 20`: 20 m/s, 5 s warm-up + 20 s, 6080 steps, 13 049 residual evaluations
+//! of which 700 for finite-difference columns, 7981 root evaluations; Ir of the integration
+//! loop `run_with_sensors`, set-up excluded): residual 49 %, LU solves 23 %, root functions
+//! 8 %, recording (sensor samples, result rows) 7 %, Jacobian assembly and LU factorisations
+//! 4 %, the integrator's own work 9 %. Inside the residual (125.8 k Ir per call): wheel/rail
+//! 48 % (FASTSIM 22 %, contact-table lookup and two-point blend 7 %, constraint rows 7 %,
+//! normal loads, creepages and frames 12 %), forward kinematics 22 % (track sampling and
+//! track-frame kinematics 5 %, Cardan rotations 8 %), RNEA 7 %, bushings 7 %, probes 2.5 %,
+//! air-spring ports and bumpstops 3 %, GGL terms 3 %, circuit and assembly 4 %. The
+//! finite-difference columns are 5 % of the residual calls, so a partial residual for them
+//! would gain little; FASTSIM is already tight (about 420 ns per call on this host, `cargo run
+//! --release -p pneumetro-wheelrail --example fastsim_timing`; skipping its slip scale in
+//! adhesion, same bits, was slower because the strip loop stops vectorising). Changes, all the
+//! same bits (the fingerprint of every floor sample printed by `comfort_profile`, 20 m/s over
+//! 25 s and 10 m/s over 105 s, and every solver counter and result of dqq, leak, loading and
+//! curve in this bench are identical to the previous build, commit 262bacd): one sine and
+//! cosine per Cardan angle for the rotation, E(a) and Ė ȧ (`RotationSequence::kinematics`); the
+//! track frame of each track-following body memoised on the abscissa's bits (Newton iterations
+//! and roots at t_n share the time: about half the samples hit); root functions on the
+//! kinematics of the bellows and lever bodies only (`forward_kinematics_of`,
+//! `Tree::kinematic_support`: no wheelsets); floor-sensor samples on the sensor bodies only,
+//! without the ports; joint subspaces written straight into the workspace. Callgrind Ir,
+//! 262bacd → this: integration loop 3318.6 M → 2893.3 M (−12.8 %), residual 125.8 k →
+//! 116.0 k per call (−7.8 %), kinematics 749.7 M → 338.3 M, root functions 260.9 M → 98.1 M.
+//! Alternated on one core (`taskset -c 1`, `-- comfort`, three rounds, the host in its fast
+//! state): comfort 20 m/s 68.1/67.5/83.2× → 71.8/83.5/87.2×, 10 m/s 67.5/73.3/80.8× →
+//! 78.7/81.7/88.4× (×1.05–1.24, mean ×1.12); the wall-time split's "rest" (sensors, roots)
+//! 0.29–0.38 s → 0.18–0.25 s. a_w z 20 m/s 0.05700/0.09659/0.06280, 10 m/s
+//! 0.02157/0.03360/0.03744 m/s² in both. What remains is spread thin: FASTSIM and the LU solves
+//! (crates/dae) are the two largest single items.
+
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
 //! 10 m/s, `comfort10` only that), and add `baseline` to run loading, curve and comfort first
