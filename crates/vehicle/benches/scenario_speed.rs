@@ -140,10 +140,13 @@
 //! 116.0 k per call (−7.8 %), kinematics 749.7 M → 338.3 M, root functions 260.9 M → 98.1 M.
 //! Alternated on one core (`taskset -c 1`, `-- comfort`, three rounds, the host in its fast
 //! state): comfort 20 m/s 68.1/67.5/83.2× → 71.8/83.5/87.2×, 10 m/s 67.5/73.3/80.8× →
-//! 78.7/81.7/88.4× (×1.05–1.24, mean ×1.12); the wall-time split's "rest" (sensors, roots)
-//! 0.29–0.38 s → 0.18–0.25 s. a_w z 20 m/s 0.05700/0.09659/0.06280, 10 m/s
-//! 0.02157/0.03360/0.03744 m/s² in both. What remains is spread thin: FASTSIM and the LU solves
-//! (crates/dae) are the two largest single items.
+//! 78.7/81.7/88.4× (×1.05–1.24, mean ×1.12), and two rounds a few minutes later with the host
+//! in its slow state (load average 3): 20 m/s 35.1/37.1× → 44.2/44.0×, 10 m/s 29.1/37.3× →
+//! 44.2/39.6× (×1.06–1.52); the wall-time split's "rest" (sensors, roots) 0.29–0.38 s →
+//! 0.18–0.25 s (fast), 0.59–0.78 s → 0.35–0.43 s (slow). 50× at 20 m/s holds in the fast state
+//! only. a_w z 20 m/s 0.05700/0.09659/0.06280, 10 m/s 0.02157/0.03360/0.03744 m/s² in both.
+//! What remains is spread thin: FASTSIM and the LU solves (crates/dae) are the two largest
+//! single items.
 
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
