@@ -14,18 +14,26 @@
 //! - DSATUR (Brélaz 1979): the next column is the one whose neighbours already use the most
 //!   distinct colours, then the one with the most uncoloured neighbours.
 //!
-//! Computed once per pattern; each ordering costs O(E log n) on the graph's E edges.
+//! Computed once per pattern; each ordering costs O(E log n) on the graph's E edges. When
+//! largest-first already reaches the densest-row bound it is optimal and the others are
+//! skipped.
 //!
-//! On the reference car (`vehicles/metro_reference.toml`) every ordering already reaches the
-//! densest-row bound, so the kept colouring is the largest-first one of before, bit for bit:
-//! standing car, all valves (ΔQ/Q scenario) n 128, nnz 2376, densest row 50, largest
-//! column-intersection degree 111: largest-first, smallest-last, incidence degree and DSATUR
-//! all 50 colours; no valves n 116, nnz 2180: 50 for all four; running car (comfort 20 and
-//! 10 m/s) the same 128 × 128 pattern, 50 for all four. The 100 finite-difference residuals
-//! per Jacobian of those runs (6700 for 67 Jacobians, ΔQ/Q all valves) are two coloured
-//! passes of 50, one for dF/dy and one for dF/dy' (`JacobianEngine::split_matrices`).
-//! On random patterns (test below) the other orderings need fewer colours than
-//! largest-first on 38 of 60.
+//! On the reference car (`vehicles/metro_reference.toml`) every ordering reaches the
+//! densest-row bound, so the kept colouring is the largest-first one, the same groups as
+//! before bit for bit: standing car with all valves (ΔQ/Q scenario) n 128, nnz 2376, densest
+//! row 50, largest column-intersection degree 111: largest-first, smallest-last, incidence
+//! degree and DSATUR all 50 colours; without valves n 116, nnz 2180, all four 50; running
+//! car (comfort 20 and 10 m/s) the same 128 × 128 pattern, all four 50. The 100
+//! finite-difference residuals per Jacobian of those runs (ΔQ/Q all valves 67 Jacobians,
+//! 6700 FD residuals) are two coloured passes of 50 colours, one for dF/dy and one for dF/dy'
+//! (`JacobianEngine::split_matrices`). Values of dF/dy' measured in those runs: only 160–182
+//! of the 2376 entries are non-zero and they need 3 colours (dF/dy alone: 1555–1966
+//! non-zeros, 46–48 colours), so colouring the dF/dy' pass on its own pattern would take
+//! ≈ 53 instead of 100 residuals per Jacobian; that needs the model to declare the y'
+//! pattern. Counters, results and callgrind Ir of the ΔQ/Q runs are unchanged (integration
+//! 4 184 951 010 → 4 186 254 175 Ir for all valves + no valves, the colouring itself
+//! 1.8 → 3.1 M Ir). On random patterns (test below) the other orderings need fewer colours
+//! than largest-first on 38 of 60.
 
 use crate::Pattern;
 use std::cmp::Reverse;
@@ -215,6 +223,16 @@ impl IntersectionGraph {
     }
 }
 
+/// Entries of the densest row: its columns are a clique of the column-intersection graph, so
+/// this is a lower bound on the number of colours.
+fn densest_row(pattern: &Pattern) -> usize {
+    let mut count = vec![0usize; pattern.dim()];
+    for &r in pattern.row_idx() {
+        count[r] += 1;
+    }
+    count.into_iter().max().unwrap_or(0)
+}
+
 fn colour_count(colour: &[usize]) -> usize {
     colour.iter().map(|&c| c + 1).max().unwrap_or(0)
 }
@@ -231,11 +249,16 @@ impl Colouring {
     }
 
     /// The CPR colouring of `pattern` with the fewest colours among the four orderings of
-    /// the module documentation.
+    /// the module documentation; largest-first alone when it already reaches the densest-row
+    /// bound (it is then optimal).
     pub(crate) fn new(pattern: &Pattern) -> Self {
         let graph = IntersectionGraph::new(pattern);
+        let largest_first = graph.greedy(&graph.largest_first());
+        if colour_count(&largest_first) <= densest_row(pattern) {
+            return Self::from_colours(&largest_first);
+        }
         let candidates = [
-            graph.greedy(&graph.largest_first()),
+            largest_first,
             graph.greedy(&graph.smallest_last()),
             graph.greedy(&graph.incidence_degree()),
             graph.dsatur(),
@@ -291,15 +314,6 @@ mod tests {
             listed.iter().all(|&m| m == 1),
             "a column missing or repeated"
         );
-    }
-
-    /// The densest row: a clique of the column-intersection graph, a lower bound.
-    fn densest_row(p: &Pattern) -> usize {
-        let mut count = vec![0usize; p.dim()];
-        for &r in p.row_idx() {
-            count[r] += 1;
-        }
-        count.into_iter().max().unwrap_or(0)
     }
 
     /// The colour count of the greedy largest-first colouring used before the other orderings.
@@ -369,8 +383,9 @@ mod tests {
         }
     }
 
-    /// Random patterns (fixed seed, xorshift64): structurally orthogonal groups, never below
-    /// the densest row nor above the largest-first count, and the same colouring twice.
+    /// Random patterns (fixed seed, xorshift64): each of the four orderings gives structurally
+    /// orthogonal groups; the kept one is never below the densest row nor above the
+    /// largest-first count, and the same colouring twice.
     #[test]
     fn random_patterns_stay_orthogonal_and_never_exceed_largest_first() {
         let mut state: u64 = 0x9e37_79b9_7f4a_7c15;
@@ -398,6 +413,19 @@ mod tests {
                 }
             }
             let p = b.build();
+            let g = IntersectionGraph::new(&p);
+            for (name, colour) in [
+                ("largest-first", g.greedy(&g.largest_first())),
+                ("smallest-last", g.greedy(&g.smallest_last())),
+                ("incidence degree", g.greedy(&g.incidence_degree())),
+                ("DSATUR", g.dsatur()),
+            ] {
+                assert_structurally_orthogonal(&p, &Colouring::from_colours(&colour));
+                assert!(
+                    colour_count(&colour) >= densest_row(&p),
+                    "case {case}: {name}"
+                );
+            }
             let c = check(&p);
             let again = Colouring::new(&p);
             assert_eq!(c.columns, again.columns, "case {case}: not deterministic");
