@@ -92,6 +92,7 @@ mod problem;
 pub mod problems;
 mod sparse_lu;
 mod stats;
+mod triangular;
 
 pub use bdf::{Bdf, InitialCondition, SolveOutcome, StepOutcome};
 pub use error::{SolverError, WeightedComponent};

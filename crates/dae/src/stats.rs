@@ -59,13 +59,26 @@ pub struct SolverStats {
     pub last_step: f64,
     /// Size of the next step to be tried (s) (IDA: `hh`).
     pub current_step: f64,
+    /// Accepted steps per BDF order used (index = order, 1..=5; IDA has no such counter).
+    pub steps_at_order: [u64; 6],
+    /// Accepted steps after which the step size grew (the estimate reached `eta_max_fx`).
+    pub step_increases: u64,
+    /// Of `step_increases`, those where `eta_max` or `h_max` limited the growth.
+    pub step_increases_capped: u64,
+    /// Accepted steps after which the step size was reduced (estimate below `eta_min_fx`).
+    pub step_decreases: u64,
+    /// Step attempts shortened to land on the stop time (`Bdf::set_stop_time`).
+    pub steps_cut_by_stop_time: u64,
+    /// Output times served by interpolation inside the last step (`solve_to` stepping past
+    /// t_out, IDA_NORMAL), without shortening any step.
+    pub interpolated_outputs: u64,
 }
 
 impl std::fmt::Display for SolverStats {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "steps {} | res {} (+{} FD) | jac {} | LU {} | Newton {} | conv fails {} | err fails {} | roots {} | events {} (restarts {}, continuous {}, IC failed {})",
+            "steps {} | res {} (+{} FD) | jac {} | LU {} | Newton {} | conv fails {} | err fails {} | roots {} | events {} (restarts {}, continuous {}, IC failed {}) | steps at order 1–5 {:?} | h up {} (capped {}), down {} | stop-time cuts {} | interpolated outputs {}",
             self.steps,
             self.residual_evals,
             self.jacobian_residual_evals,
@@ -78,7 +91,13 @@ impl std::fmt::Display for SolverStats {
             self.events,
             self.restarts,
             self.continuous_switches,
-            self.event_ic_failures
+            self.event_ic_failures,
+            &self.steps_at_order[1..],
+            self.step_increases,
+            self.step_increases_capped,
+            self.step_decreases,
+            self.steps_cut_by_stop_time,
+            self.interpolated_outputs
         )
     }
 }
@@ -100,6 +119,8 @@ pub struct SolverProfile {
     /// Wall time in event handling: the model's handler and the consistent re-initialisation
     /// after a restart, with its own matrices (s).
     pub events_s: f64,
+    /// Wall time in root-function evaluations (event detection and location) (s).
+    pub roots_s: f64,
     /// Per component, Σ over accepted steps of (e_i · w_i)², e the local error estimate at the
     /// step's order and w the error weight: the components with the largest sums are those
     /// the error test (‖e‖_WRMS ≤ 1) is spent on.
@@ -127,8 +148,13 @@ impl std::fmt::Display for SolverProfile {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "residual {:.2} s | jacobian {:.2} s | LU factor {:.2} s | LU solve {:.2} s | events {:.2} s",
-            self.residual_s, self.jacobian_s, self.lu_factor_s, self.lu_solve_s, self.events_s
+            "residual {:.2} s | jacobian {:.2} s | LU factor {:.2} s | LU solve {:.2} s | events {:.2} s | roots {:.2} s",
+            self.residual_s,
+            self.jacobian_s,
+            self.lu_factor_s,
+            self.lu_solve_s,
+            self.events_s,
+            self.roots_s
         )
     }
 }

@@ -91,6 +91,7 @@ impl<D: Dae> Bdf<D> {
     /// g at (t, y, y') into one of the root finder's buffers: 0 = glo, 1 = ghi, 2 = grout.
     fn eval_g(&mut self, t: f64, which: u8, use_phi: bool) {
         self.stats.root_evals += 1;
+        let started = std::time::Instant::now();
         let g = match which {
             0 => &mut self.roots.glo,
             1 => &mut self.roots.ghi,
@@ -102,6 +103,7 @@ impl<D: Dae> Bdf<D> {
         } else {
             self.dae.roots(t, &self.yy, &self.yp, &mut self.ws, g);
         }
+        self.profile.roots_s += started.elapsed().as_secs_f64();
     }
 
     /// IDARcheck1: g at t0; functions exactly zero there stay inactive until they move.

@@ -210,6 +210,7 @@ impl<D: Dae> Bdf<D> {
                     return Ok(Some(Advance::Reached(tout)));
                 }
                 if (self.tn - tout) * self.hh >= 0.0 {
+                    self.stats.interpolated_outputs += 1;
                     self.interpolate_checked_into_ret(tout)?;
                     return Ok(Some(Advance::Reached(tout)));
                 }
@@ -233,6 +234,7 @@ impl<D: Dae> Bdf<D> {
         match task {
             Task::Normal(tout) => {
                 if (self.tn - tout) * self.hh >= 0.0 {
+                    self.stats.interpolated_outputs += 1;
                     return self.return_at(tout, Advance::Reached(tout)).map(Some);
                 }
                 Ok(None)
@@ -270,6 +272,7 @@ impl<D: Dae> Bdf<D> {
             }
         } else if (self.tn + self.hh - ts) * self.hh > 0.0 {
             self.hh = (ts - self.tn) * (1.0 - 4.0 * UROUND);
+            self.stats.steps_cut_by_stop_time += 1;
         }
         Ok(None)
     }
@@ -836,6 +839,7 @@ impl<D: Dae> Bdf<D> {
         }
         self.nst += 1;
         self.stats.steps += 1;
+        self.stats.steps_at_order[self.kk.min(MAX_ORDER)] += 1;
         self.jac_age += 1;
         let kdiff = self.kk as isize - self.kused as isize;
         self.kused = self.kk;
@@ -917,7 +921,10 @@ impl<D: Dae> Bdf<D> {
                 if tmp >= self.opts.eta_max_fx {
                     eta = tmp.min(self.opts.eta_max);
                     eta /= 1f64.max(eta * self.hh.abs() / self.opts.h_max);
+                    self.stats.step_increases += 1;
+                    self.stats.step_increases_capped += u64::from(eta < tmp);
                 } else if tmp <= self.opts.eta_min_fx {
+                    self.stats.step_decreases += 1;
                     eta = tmp.min(self.opts.eta_low);
                     eta = eta.max(self.opts.eta_min);
                     eta = eta.max(self.opts.h_min / self.hh.abs());
