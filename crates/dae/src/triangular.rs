@@ -14,10 +14,11 @@ use faer::sparse::SparseColMatRef;
 #[derive(Default)]
 pub(crate) struct TriangularFactors {
     l_col_ptr: Vec<usize>,
-    l_row: Vec<usize>,
+    /// Row indices (< n, checked in `copy_from`), as u32 to keep the factors in cache.
+    l_row: Vec<u32>,
     l_val: Vec<f64>,
     u_col_ptr: Vec<usize>,
-    u_row: Vec<usize>,
+    u_row: Vec<u32>,
     u_val: Vec<f64>,
     u_diag_inv: Vec<f64>,
     /// (P_r b)_i = b[row_perm[i]]
@@ -51,14 +52,14 @@ impl TriangularFactors {
             // L: skip the stored unit diagonal (first entry)
             let rows = l.row_idx_of_col_raw(j);
             let vals = l.val_of_col(j);
-            self.l_row.extend_from_slice(&rows[1..]);
+            self.l_row.extend(rows[1..].iter().map(|&i| i as u32));
             self.l_val.extend_from_slice(&vals[1..]);
             self.l_col_ptr.push(self.l_row.len());
             // U: the diagonal is the last entry
             let rows = u.row_idx_of_col_raw(j);
             let vals = u.val_of_col(j);
             let last = rows.len() - 1;
-            self.u_row.extend_from_slice(&rows[..last]);
+            self.u_row.extend(rows[..last].iter().map(|&i| i as u32));
             self.u_val.extend_from_slice(&vals[..last]);
             self.u_diag_inv.push(vals[last].recip());
             self.u_col_ptr.push(self.u_row.len());
@@ -68,6 +69,21 @@ impl TriangularFactors {
         self.col_perm_inv.clear();
         self.col_perm_inv.extend_from_slice(col_perm_inv);
         self.work.resize(n, 0.0);
+        // the invariant the unchecked accesses of `solve_in_place` rely on
+        assert!(
+            u32::try_from(n).is_ok()
+                && self
+                    .l_row
+                    .iter()
+                    .chain(&self.u_row)
+                    .all(|&i| (i as usize) < n)
+                && self
+                    .row_perm
+                    .iter()
+                    .chain(&self.col_perm_inv)
+                    .all(|&i| i < n),
+            "LU factors with an index outside 0..{n}"
+        );
     }
 
     /// Solves A x = b in place (`b` holds b on entry and x on return).
@@ -82,7 +98,8 @@ impl TriangularFactors {
             let zj = z[j];
             let (start, end) = (self.l_col_ptr[j], self.l_col_ptr[j + 1]);
             for (&i, &lij) in self.l_row[start..end].iter().zip(&self.l_val[start..end]) {
-                z[i] -= lij * zj;
+                // SAFETY: every row index is < n = z.len() (checked in `copy_from`)
+                unsafe { *z.get_unchecked_mut(i as usize) -= lij * zj };
             }
         }
         // U z = z, column sweep from the last column
@@ -91,7 +108,8 @@ impl TriangularFactors {
             z[j] = zj;
             let (start, end) = (self.u_col_ptr[j], self.u_col_ptr[j + 1]);
             for (&i, &uij) in self.u_row[start..end].iter().zip(&self.u_val[start..end]) {
-                z[i] -= uij * zj;
+                // SAFETY: as above
+                unsafe { *z.get_unchecked_mut(i as usize) -= uij * zj };
             }
         }
         for (bi, &p) in b.iter_mut().zip(&self.col_perm_inv) {
