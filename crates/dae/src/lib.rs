@@ -13,7 +13,9 @@
 //!   1–5 and step selection, recovery from Newton failures, error-test failures and
 //!   `EvalError::Recoverable`;
 //! - faer sparse LU, symbolic once, numeric refactorisation in reused storage (or a dense LU
-//!   for small or nearly full patterns), finite check after every solve;
+//!   for small or nearly full patterns), finite check after every solve; up to 1000 unknowns
+//!   the simplicial factors are copied once per factorisation and solved by plain column
+//!   sweeps (same bits as faer's solve, fewer instructions);
 //! - analytic Jacobian or CPR-coloured finite differences;
 //! - events by root functions (Illinois method), restart at order 1, stop times hit exactly,
 //!   dense output on the BDF interpolant.

@@ -632,6 +632,13 @@ impl TrackRunSetup {
         // 1568 → 845 model Jacobians, same results)
         opts.keep_jacobian_across_events = true;
         opts.max_jacobian_age = 1000;
+        // IDA's Newton test (idaNlsConvTest): the rate factor S = R/(1 − R) of the previous
+        // step accepts the first correction when S‖δ‖ ≤ 0.1, with no floor on S. The floor 1 of
+        // the defaults (set for the GGL pendulum) made nearly every step of the running car
+        // take two iterations; without it, comfort 10 m/s costs 13.6 % fewer instructions in
+        // the integrator (callgrind; 52 200 → 43 113 residuals for 25 545 → 29 267 steps) and
+        // the a_w move by ≤ 1e-5 m/s²
+        opts.newton_rate_factor_floor = 0.0;
         let mut solver = start_solver(dae, opts, &self.y0, &self.yp0)
             .map_err(|message| TrackRunError::Solver { t: 0.0, message })?;
         let mut ws = dae.workspace();
