@@ -23,6 +23,9 @@ pub struct SolverStats {
     /// Of `newton_iters`, the corrections made after convergence to bring position-constraint
     /// rows below `SolverOptions::constraint_residual_tol`.
     pub constraint_iters: u64,
+    /// Step attempts whose Newton iteration failed with a stale matrix and was retried with
+    /// a refreshed one (not counted in `newton_conv_fails` when the retry converged).
+    pub newton_retries: u64,
     /// Newton convergence failures, including recoverable model errors (IDA: `ncfn`).
     pub newton_conv_fails: u64,
     /// Local error-test failures (IDA: `netf`).
@@ -78,13 +81,14 @@ impl std::fmt::Display for SolverStats {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         write!(
             f,
-            "steps {} | res {} (+{} FD) | jac {} | LU {} | Newton {} | conv fails {} | err fails {} | roots {} | events {} (restarts {}, continuous {}, IC failed {}) | steps at order 1–5 {:?} | h up {} (capped {}), down {} | stop-time cuts {} | interpolated outputs {}",
+            "steps {} | res {} (+{} FD) | jac {} | LU {} | Newton {} (retries {}) | conv fails {} | err fails {} | roots {} | events {} (restarts {}, continuous {}, IC failed {}) | steps at order 1–5 {:?} | h up {} (capped {}), down {} | stop-time cuts {} | interpolated outputs {}",
             self.steps,
             self.residual_evals,
             self.jacobian_residual_evals,
             self.jacobian_evals,
             self.lu_factorizations,
             self.newton_iters,
+            self.newton_retries,
             self.newton_conv_fails,
             self.error_test_fails,
             self.root_evals,

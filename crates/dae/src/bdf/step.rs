@@ -534,7 +534,7 @@ impl<D: Dae> Bdf<D> {
             self.ss = 100.0;
         }
         self.ee.fill(0.0);
-        let mut retried = false;
+        let (mut tried_recombined, mut tried_fresh) = (false, false);
         loop {
             let attempt = self
                 .newton_attempt(call_setup)
@@ -550,11 +550,25 @@ impl<D: Dae> Bdf<D> {
                 }
                 Err(StepFailure::Fatal(e)) => return Err(StepFailure::Fatal(e)),
                 Err(f) => {
-                    // one retry with a fresh matrix when the failure may be the stale one's
-                    if !self.jcur && !retried {
-                        retried = true;
+                    // retry with a fresh matrix when the failure may be the stale one's
+                    // (IDA: one retry with a new Jacobian); with
+                    // `recombine_before_new_jacobian` and a matrix stale only in c_j, first
+                    // re-combined at the current c_j without evaluating the model
+                    if !self.jcur && !tried_fresh {
+                        let recombine = self.opts.recombine_before_new_jacobian
+                            && !tried_recombined
+                            && self.opts.reuse_model_jacobian
+                            && self.jac_parts_valid
+                            && !self.force_model_jacobian
+                            && self.cjratio != 1.0;
+                        if recombine {
+                            tried_recombined = true;
+                        } else {
+                            tried_fresh = true;
+                            self.force_model_jacobian = true;
+                        }
+                        self.stats.newton_retries += 1;
                         call_setup = true;
-                        self.force_model_jacobian = true;
                         self.ee.fill(0.0);
                         continue;
                     }
