@@ -34,6 +34,21 @@
 //!   pendulum;
 //! - `linear_solver` = `Auto`: dense LU for small or nearly full patterns.
 //!
+//! # Cost per step
+//!
+//! [`SolverStats`] counts, besides IDA's counters, the accepted steps per order, the step-size
+//! increases (and those the growth cap `eta_max` limited), decreases, steps cut by a stop
+//! time, outputs served by interpolation and Newton retries; [`SolverProfile`] times the
+//! residuals, matrices, LU factorisations and solves, events and root functions. On the
+//! running car (comfort 20 m/s, 105 s, n = 128, 2376 non-zeros): 25 644 steps, 92 % of them
+//! at order 5, two Newton iterations per step with the default rate-factor floor, 145 LU
+//! factorisations for 52 000 solves; the 21 000 sensor outputs (200 Hz) cut no step
+//! (`solve_to` steps past t_out and interpolates, IDA_NORMAL). Callgrind on comfort 10 m/s:
+//! of 13.8 G instructions in the integrator, 6.9 G residuals, 3.2 G triangular solves (faer,
+//! 61 000 per solve; 44 000 with the compact copies), 1.4 G matrix refreshes, 1.1 G root
+//! functions and 0.7 G the integrator's own vector work (predictor, norms, history, dense
+//! output).
+//!
 //! `cargo bench -p pneumetro-dae` prints the work–precision table; `--features ida` adds the
 //! same residuals solved by SUNDIALS IDA.
 //!

@@ -20,6 +20,14 @@ pub(crate) fn start_solver<'a>(
     y0: &[f64],
     yp0: &[f64],
 ) -> Result<Bdf<&'a PneumaticDae>, String> {
+    // a Newton failure with a matrix of an earlier c_j first tries the stored dF/dy, dF/dy'
+    // re-combined at the current c_j: ΔQ/Q all valves 25 300 → 21 800 residual evaluations
+    // (12 500 → 9900 for finite-difference columns), loading 58 200 → 52 900, ΔQ/Q max
+    // 0.4218 → 0.4217, comfort 20 m/s a_w z front 0.09658 → 0.09656 m/s²
+    let options = SolverOptions {
+        recombine_before_new_jacobian: true,
+        ..options
+    };
     let mut solver = Bdf::new(dae, options).map_err(|e| e.to_string())?;
     solver.init(0.0, y0, yp0).map_err(|e| e.to_string())?;
     dae.init_modes(0.0, y0, solver.workspace_mut())
