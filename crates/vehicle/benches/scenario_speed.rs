@@ -113,6 +113,37 @@
 //! same within 5 % (dqq all valves 71.7/71.1 → 68.2/68.2×, no valves 266/268 → 255/285×,
 //! leak 671/691 → 667/696×, loading 199/205 → 182/200×).
 
+//! BDF cost per step (`crates/dae`, the running car's and the vehicle runs' solver options).
+//! Each run's stats now also print the accepted steps per order, the step-size increases (and
+//! how many the growth cap η_max = 2 limited), decreases, steps cut by a stop time, outputs
+//! interpolated and Newton retries with a fresh matrix. Comfort 20 m/s on main (commit
+//! 262bacd): 25 644 steps, 92 % at order 5 (10 m/s: 34 %), 52 008 residuals = 2.03 Newton
+//! iterations per step (the rate-factor floor 1 accepted a first correction only below 0.1),
+//! 36 Jacobians, 145 LU for 52 008 solves, 33 161 root evaluations; the step grew 153 times,
+//! always at the cap, and shrank 268 times; the 21 000 sensor stops (200 Hz) cut no step
+//! (`solve_to` steps past them and interpolates, IDA_NORMAL; only the ΔQ/Q ramp corners are
+//! stop times, 13 cuts). Callgrind on comfort 10 m/s (whole bench process 20.8 G
+//! instructions): integrator 13.8 G, of which residuals 6.9 G, triangular solves 3.2 G (faer's
+//! simplicial LU, its own choice for n = 128 with 2376 non-zeros and L + U ≈ 4650: 61 000
+//! instructions per solve; forced supernodal, the solves took 0.29 → 0.40 s), matrix
+//! refreshes 1.4 G (finite differences 0.8 G, numeric LU 0.6 G), root functions 1.1 G, the
+//! integrator's own vector work 0.7 G. Changes: the simplicial factors copied once per
+//! factorisation and solved by plain column sweeps (same bits: same counters and a_w; 44 000
+//! instructions per solve); the running car with IDA's Newton test, no floor on the rate
+//! factor (20 m/s: 52 008 → 41 055 residuals for 25 644 → 28 986 steps, order 5 on 51 % of
+//! them); every vehicle run with `recombine_before_new_jacobian` (a Newton failure with a
+//! matrix of an older c_j first retries with the stored parts re-combined: ΔQ/Q all valves
+//! 12 798 + 12 500 FD → 11 908 + 9900 FD residuals, loading 35 138 + 23 040 → 35 096 +
+//! 17 760). Callgrind, main (with the counters) → this: comfort 20 + 10 m/s integrator
+//! 26.83 → 21.18 G instructions (−21 %), whole runs 28.62 → 22.98 G; ΔQ/Q all + no valves
+//! 5.29 → 4.67 G (−12 %). Alternated on one core (`taskset -c 1`) of the 2-core machine in its
+//! slow state, two rounds: comfort 20 m/s 37.0/36.6 → 49.3/48.2×, 10 m/s 34.3/36.9 →
+//! 41.4/45.2×, dqq all valves 72.7/73.3 → 79.2/74.8×, no valves 277/271 → 235/292× (comfort
+//! 20 m/s ×1.32, 10 m/s ×1.22, ΔQ/Q within the spread). Results main → this: comfort 20 m/s a_w z 0.05700/0.09659/0.06280 →
+//! 0.05699/0.09656/0.06281 m/s², 10 m/s 0.02157/0.03360/0.03744 → 0.02157/0.03361/0.03743;
+//! ΔQ/Q max all valves 0.4218 → 0.4217, no valves 0.1581 both; curve roll max 0.01401 rad and
+//! air 0.01812 kg both; leak unloading 0.0126 both; loading air 0.3147 kg both.
+
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
 //! 10 m/s, `comfort10` only that), and add `baseline` to run loading, curve and comfort first
