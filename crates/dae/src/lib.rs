@@ -13,7 +13,9 @@
 //!   1–5 and step selection, recovery from Newton failures, error-test failures and
 //!   `EvalError::Recoverable`;
 //! - faer sparse LU, symbolic once, numeric refactorisation in reused storage (or a dense LU
-//!   for small or nearly full patterns), finite check after every solve;
+//!   for small or nearly full patterns), finite check after every solve; up to 1000 unknowns
+//!   the simplicial factors are copied once per factorisation and solved by plain column
+//!   sweeps (same bits as faer's solve, fewer instructions);
 //! - analytic Jacobian or CPR-coloured finite differences;
 //! - events by root functions (Illinois method), restart at order 1, stop times hit exactly,
 //!   dense output on the BDF interpolant.
@@ -31,6 +33,21 @@
 //!   0.33): IDA's test fails on Andrews' mechanism at rtol ≤ 1e-6 and is slower on the GGL
 //!   pendulum;
 //! - `linear_solver` = `Auto`: dense LU for small or nearly full patterns.
+//!
+//! # Cost per step
+//!
+//! [`SolverStats`] counts, besides IDA's counters, the accepted steps per order, the step-size
+//! increases (and those the growth cap `eta_max` limited), decreases, steps cut by a stop
+//! time, outputs served by interpolation and Newton retries; [`SolverProfile`] times the
+//! residuals, matrices, LU factorisations and solves, events and root functions. On the
+//! running car (comfort 20 m/s, 105 s, n = 128, 2376 non-zeros): 25 644 steps, 92 % of them
+//! at order 5, two Newton iterations per step with the default rate-factor floor, 145 LU
+//! factorisations for 52 000 solves; the 21 000 sensor outputs (200 Hz) cut no step
+//! (`solve_to` steps past t_out and interpolates, IDA_NORMAL). Callgrind on comfort 10 m/s:
+//! of 13.8 G instructions in the integrator, 6.9 G residuals, 3.2 G triangular solves (faer,
+//! 61 000 per solve; 44 000 with the compact copies), 1.4 G matrix refreshes, 1.1 G root
+//! functions and 0.7 G the integrator's own vector work (predictor, norms, history, dense
+//! output).
 //!
 //! `cargo bench -p pneumetro-dae` prints the work–precision table; `--features ida` adds the
 //! same residuals solved by SUNDIALS IDA.
@@ -92,6 +109,7 @@ mod problem;
 pub mod problems;
 mod sparse_lu;
 mod stats;
+mod triangular;
 
 pub use bdf::{Bdf, InitialCondition, SolveOutcome, StepOutcome};
 pub use error::{SolverError, WeightedComponent};
