@@ -3,6 +3,8 @@
 //! §4.1.2) and its creep-force elements to the multibody model being built.
 
 use pneumetro_multibody::{BodyId, ModelBuilder};
+use pneumetro_wheelrail::{WheelsetGeometry, WheelsetGeometrySpec};
+use std::sync::{Arc, Mutex, OnceLock};
 
 /// What a contact model needs to know about a wheelset.
 #[derive(Clone, Debug, PartialEq)]
@@ -49,19 +51,40 @@ impl WheelRailContact {
         settings: pneumetro_wheelrail::contact::ContactSettings,
         rails: std::sync::Arc<dyn pneumetro_wheelrail::contact::RailInput>,
     ) -> Result<Self, String> {
-        let spec = pneumetro_wheelrail::WheelsetGeometrySpec::s1002_60e1(radius_m);
-        let geometry =
-            pneumetro_wheelrail::WheelsetGeometry::build(&spec).map_err(|e| e.to_string())?;
-        let model = pneumetro_wheelrail::contact::WheelsetContactModel::new(
-            std::sync::Arc::new(geometry),
-            settings,
-        )
-        .map_err(|e| e.to_string())?;
+        let geometry = s1002_60e1_geometry(radius_m).map_err(|e| e.to_string())?;
+        let model = pneumetro_wheelrail::contact::WheelsetContactModel::new(geometry, settings)
+            .map_err(|e| e.to_string())?;
         Ok(Self {
             model: std::sync::Arc::new(model),
             rails,
         })
     }
+}
+
+/// The contact geometry of S1002 wheels of nominal radius `radius_m` on 60E1 rails inclined
+/// 1:40, built once per radius and process: building its contact tables costs about as much
+/// as a 100 s comfort run, and every run of a batch on the same wheels needs the same tables
+/// (the build is deterministic, so a shared table gives the bits of a fresh one).
+pub fn s1002_60e1_geometry(
+    radius_m: f64,
+) -> Result<Arc<WheelsetGeometry>, pneumetro_wheelrail::WheelRailError> {
+    /// Geometries built so far, keyed on the bits of the nominal radius.
+    type Built = Vec<(u64, Arc<WheelsetGeometry>)>;
+    static BUILT: OnceLock<Mutex<Built>> = OnceLock::new();
+    // the lock is held while a table is built, so that parallel runs wait for one build
+    // instead of each making its own; a poisoned lock only means another build panicked
+    let mut built = BUILT
+        .get_or_init(|| Mutex::new(Vec::new()))
+        .lock()
+        .unwrap_or_else(|poisoned| poisoned.into_inner());
+    if let Some((_, g)) = built.iter().find(|(bits, _)| *bits == radius_m.to_bits()) {
+        return Ok(g.clone());
+    }
+    let g = Arc::new(WheelsetGeometry::build(&WheelsetGeometrySpec::s1002_60e1(
+        radius_m,
+    ))?);
+    built.push((radius_m.to_bits(), g.clone()));
+    Ok(g)
 }
 
 impl ContactProvider for WheelRailContact {
@@ -82,5 +105,30 @@ impl ContactProvider for WheelRailContact {
         )
         .map(|_| ())
         .map_err(|e| e.to_string())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn geometry_is_built_once_per_radius_and_gives_the_bits_of_a_fresh_build() {
+        let a = s1002_60e1_geometry(0.42).expect("S1002 r0 = 0.42 m");
+        let b = s1002_60e1_geometry(0.42).expect("S1002 r0 = 0.42 m");
+        assert!(
+            Arc::ptr_eq(&a, &b),
+            "the second request must share the first table"
+        );
+        // a shared table is the table a fresh build gives
+        let fresh = WheelsetGeometry::build(&WheelsetGeometrySpec::s1002_60e1(0.42)).unwrap();
+        for y in [-0.008, -0.002, 0.0, 0.003, 0.0075] {
+            let (s, f) = (a.rigid_contact(y), fresh.rigid_contact(y));
+            assert_eq!(s.z_m.to_bits(), f.z_m.to_bits());
+            assert_eq!(s.roll_rad.to_bits(), f.roll_rad.to_bits());
+            assert_eq!(s.delta_r_m().to_bits(), f.delta_r_m().to_bits());
+        }
+        let other = s1002_60e1_geometry(0.40).expect("S1002 r0 = 0.40 m");
+        assert!(!Arc::ptr_eq(&a, &other), "another radius has its own table");
     }
 }

@@ -21,9 +21,7 @@ use pneumetro_multibody::{
 };
 use pneumetro_track::Track;
 use pneumetro_wheelrail::contact::{ContactSettings, WheelsetContactModel};
-use pneumetro_wheelrail::{
-    CreepLaw, Fastsim, TractionBound, WheelsetGeometry, WheelsetGeometrySpec,
-};
+use pneumetro_wheelrail::{CreepLaw, Fastsim, TractionBound, WheelsetGeometry};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -206,9 +204,8 @@ fn geometry(spec: &VehicleSpec) -> Result<Arc<WheelsetGeometry>, TrackRunError> 
         .ok_or_else(|| {
             VehicleError::invalid(&spec.file, "wheelset", "a running car needs wheelsets")
         })?;
-    let g = WheelsetGeometry::build(&WheelsetGeometrySpec::s1002_60e1(radius))
-        .map_err(|e| TrackRunError::Parameter(format!("wheel/rail geometry: {e}")))?;
-    Ok(Arc::new(g))
+    crate::contact::s1002_60e1_geometry(radius)
+        .map_err(|e| TrackRunError::Parameter(format!("wheel/rail geometry: {e}")))
 }
 
 fn build(
