@@ -93,6 +93,14 @@ pub trait Dae: Sync {
         r: &mut [f64],
     ) -> Result<(), EvalError>;
 
+    /// Structure of dF/dy' alone, a subset of [`Dae::pattern`] (structural: an entry may be
+    /// zero at some states, but no entry outside it may ever be non-zero). `None` (the default)
+    /// means the whole pattern. Finite-difference Jacobians colour their y' pass on it, which
+    /// costs far fewer residual evaluations when y' enters only a few rows (r = y' − f).
+    fn derivative_pattern(&self) -> Option<&Pattern> {
+        None
+    }
+
     /// Whether [`Dae::jacobian`] is implemented; otherwise the integrator uses coloured finite
     /// differences on [`Dae::pattern`].
     fn has_analytic_jacobian(&self) -> bool {
@@ -180,6 +188,9 @@ macro_rules! forward_dae {
                 r: &mut [f64],
             ) -> Result<(), EvalError> {
                 (**self).residual(t, y, yp, ws, r)
+            }
+            fn derivative_pattern(&self) -> Option<&Pattern> {
+                (**self).derivative_pattern()
             }
             fn has_analytic_jacobian(&self) -> bool {
                 (**self).has_analytic_jacobian()

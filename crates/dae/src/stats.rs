@@ -52,6 +52,10 @@ pub struct SolverStats {
     pub ic_newton_iters: u64,
     /// Colours (= residual evaluations per FD Jacobian); 0 with an analytic Jacobian.
     pub jacobian_colours: usize,
+    /// Residual evaluations of the y' pass when dF/dy and dF/dy' are evaluated separately
+    /// (`SolverOptions::reuse_model_jacobian`): the colours of [`crate::Dae::derivative_pattern`]
+    /// if the model gives it, else `jacobian_colours`; 0 with an analytic Jacobian.
+    pub jacobian_derivative_colours: usize,
     /// Order used on the last step (IDA: `kused`).
     pub last_order: usize,
     /// Order to be tried on the next step (IDA: `kk`).

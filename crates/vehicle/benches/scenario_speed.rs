@@ -219,6 +219,20 @@
 //! ΔQ/Q max all valves 0.4218 → 0.4217, no valves 0.1581 both; curve roll max 0.01401 rad and
 //! air 0.01812 kg both; leak unloading 0.0126 both; loading air 0.3147 kg both.
 
+//! The y' pass of the split finite-difference Jacobian coloured on the structure of dF/dy'
+//! alone (`Dae::derivative_pattern`: q' on the kinematic rows, each branch's mass matrix on the
+//! dynamic rows, the circuit's own y'; test `derivative_pattern` checks on five circuit families
+//! that no residual row outside it moves with y'): 6 colours instead of 50, so 56 instead of
+//! 100 residuals per model Jacobian. Same steps, Jacobians and results to the printed digits;
+//! dqq all valves 6400 → 3584 FD residuals, no valves 1200 → 672, loading 17 760 → 10 212;
+//! alternated on one core, two rounds: dqq all valves 207.5/192.7× → 226.6/208.3×, loading
+//! 462.9/407.9× → 449.9/470.1×, comfort (36 Jacobians) unchanged within the spread.
+//! All of this session's changes together (this build against commit 262bacd, alternated,
+//! four rounds, the host between its two speed states): comfort 20 m/s 74.5/61.6/64.4/74.9× →
+//! 101.9/109.2/105.3/91.2× (×1.22–1.77), 10 m/s 72.7/64.6/64.5/69.2× → 98.4/86.1/84.7/93.9×,
+//! dqq all valves 110.1/113.1/137.3/118.7× → 196.3/197.8/181.2/183.8× (×1.32–1.78), the
+//! default study with 2 jobs 37.7 → 23.3 s (the contact tables built once per process).
+
 //! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
 //! 10 m/s, `comfort10` only that), and add `baseline` to run loading, curve and comfort first

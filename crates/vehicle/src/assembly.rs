@@ -42,6 +42,9 @@ pub struct VehicleDae<S: Secondary> {
     sec_offset: usize,
     kinds: Vec<VarKind>,
     pattern: Pattern,
+    /// Structure of dF/dy' alone: q' on the kinematic rows, the mass matrix of each branch on
+    /// the dynamic rows (inverse dynamics of v'), the secondary's own y' entries.
+    derivative_pattern: Pattern,
     n_mech_roots: usize,
     /// Per body, whether the root functions read it (the bodies of the bellows and lever
     /// probes and of the force elements with roots, with their ancestors): the root
@@ -114,6 +117,27 @@ impl<S: Secondary> VehicleDae<S> {
                 }
             }
         }
+        let derivative_pattern = {
+            let mut d = PatternBuilder::new(n);
+            for k in 0..model.nv() {
+                d.add(layout.q + k, layout.q + k);
+            }
+            for (i, body) in model.tree().bodies().iter().enumerate().skip(1) {
+                if body.nv == 0 {
+                    continue;
+                }
+                let dofs = model.tree().supporting_dofs(BodyId(i));
+                for &c in &dofs {
+                    for &r in &dofs {
+                        d.add(layout.v + r, layout.v + c);
+                    }
+                }
+            }
+            for (r, c) in secondary.derivative_entries() {
+                d.add(sec_offset + r, sec_offset + c);
+            }
+            d.build()
+        };
         let n_mech_roots = model.n_roots();
         let root_bodies = {
             let probes = model.probes();
@@ -137,6 +161,7 @@ impl<S: Secondary> VehicleDae<S> {
         };
         Self {
             pattern: b.build(),
+            derivative_pattern,
             vehicle,
             secondary,
             layout,
@@ -266,6 +291,9 @@ impl<S: Secondary> Dae for VehicleDae<S> {
     }
     fn pattern(&self) -> &Pattern {
         &self.pattern
+    }
+    fn derivative_pattern(&self) -> Option<&Pattern> {
+        Some(&self.derivative_pattern)
     }
     fn workspace(&self) -> Self::Workspace {
         let m = &self.vehicle.model;

@@ -245,13 +245,14 @@ impl<D: Dae> Bdf<D> {
         let is_differential: Vec<bool> = kinds.iter().map(|k| k.is_differential()).collect();
         let any_suppressed = in_error_test.iter().any(|b| !b);
         let lu = LinearSolver::new(pattern, options.linear_solver)?;
-        let jac = JacobianEngine::new(pattern, analytic);
+        let jac = JacobianEngine::new(pattern, dae.derivative_pattern(), analytic);
         let nnz = pattern.nnz();
         let split = options.reuse_model_jacobian;
         let n_roots = dae.num_roots();
         let ws = dae.workspace();
         let mut stats = SolverStats {
             jacobian_colours: jac.colours(),
+            jacobian_derivative_colours: jac.derivative_colours(),
             ..SolverStats::default()
         };
         stats.current_order = 1;

@@ -21,10 +21,53 @@ pub(crate) enum IcColumn {
     Yp,
 }
 
+/// The colouring of the y' pass of [`JacobianEngine::split_matrices`] on the structure of
+/// dF/dy' alone ([`Dae::derivative_pattern`]).
+struct DerivativeColouring {
+    colouring: Colouring,
+    /// Per slot of the full pattern: whether it belongs to the dF/dy' structure (the others
+    /// are exact zeros of dF/dy').
+    in_structure: Vec<bool>,
+}
+
+impl DerivativeColouring {
+    /// `None` when `derivative` is not a subset of `pattern` (then the full colouring is used).
+    fn new(pattern: &Pattern, derivative: &Pattern) -> Option<Self> {
+        let n = pattern.dim();
+        if derivative.dim() != n {
+            return None;
+        }
+        let (cp, ri) = (pattern.col_ptr(), pattern.row_idx());
+        let (dcp, dri) = (derivative.col_ptr(), derivative.row_idx());
+        let mut in_structure = vec![false; pattern.nnz()];
+        // slot_of[r] = slot of row r in the current column + 1 (0: not in the pattern)
+        let mut slot_of = vec![0usize; n];
+        for j in 0..n {
+            for p in cp[j]..cp[j + 1] {
+                slot_of[ri[p]] = p + 1;
+            }
+            for &r in &dri[dcp[j]..dcp[j + 1]] {
+                if slot_of[r] == 0 {
+                    return None;
+                }
+                in_structure[slot_of[r] - 1] = true;
+            }
+            for p in cp[j]..cp[j + 1] {
+                slot_of[ri[p]] = 0;
+            }
+        }
+        Some(Self {
+            colouring: Colouring::new(derivative),
+            in_structure,
+        })
+    }
+}
+
 /// Builds Newton matrices; all buffers are allocated once.
 pub(crate) struct JacobianEngine {
     analytic: bool,
     colouring: Colouring,
+    derivative: Option<DerivativeColouring>,
     col_ptr: Vec<usize>,
     row_idx: Vec<usize>,
     increments: Vec<f64>,
@@ -35,11 +78,14 @@ pub(crate) struct JacobianEngine {
 }
 
 impl JacobianEngine {
-    pub(crate) fn new(pattern: &Pattern, analytic: bool) -> Self {
+    /// `derivative`: the structure of dF/dy' alone, if the model gives it (a subset of
+    /// `pattern`; otherwise it is ignored).
+    pub(crate) fn new(pattern: &Pattern, derivative: Option<&Pattern>, analytic: bool) -> Self {
         let n = pattern.dim();
         Self {
             analytic,
             colouring: Colouring::new(pattern),
+            derivative: derivative.and_then(|d| DerivativeColouring::new(pattern, d)),
             col_ptr: pattern.col_ptr().to_vec(),
             row_idx: pattern.row_idx().to_vec(),
             increments: vec![0.0; n],
@@ -56,6 +102,15 @@ impl JacobianEngine {
             0
         } else {
             self.colouring.len()
+        }
+    }
+
+    /// Residual evaluations of the y' pass of [`Self::split_matrices`] (0 when analytic).
+    pub(crate) fn derivative_colours(&self) -> usize {
+        match (&self.derivative, self.analytic) {
+            (_, true) => 0,
+            (Some(d), false) => d.colouring.len(),
+            (None, false) => self.colouring.len(),
         }
     }
 
@@ -138,10 +193,17 @@ impl JacobianEngine {
         }
         let mut evals = 0;
         for (which, out) in [(IcColumn::Y, fy), (IcColumn::Yp, fyp)] {
+            // the y' pass on the structure of dF/dy' alone when the model gives it: columns
+            // are then grouped only by the rows where their y' enters, and the other slots of
+            // the column are exact zeros
+            let (colouring, in_structure) = match (which, &self.derivative) {
+                (IcColumn::Yp, Some(d)) => (&d.colouring, Some(d.in_structure.as_slice())),
+                _ => (&self.colouring, None),
+            };
             self.y_pert.copy_from_slice(y);
             self.yp_pert.copy_from_slice(yp);
-            for c in 0..self.colouring.len() {
-                for &j in self.colouring.group(c) {
+            for c in 0..colouring.len() {
+                for &j in colouring.group(c) {
                     let inc = match which {
                         IcColumn::Y => {
                             let inc =
@@ -161,11 +223,14 @@ impl JacobianEngine {
                 }
                 dae.residual(t, &self.y_pert, &self.yp_pert, ws, &mut self.r_pert)?;
                 evals += 1;
-                for &j in self.colouring.group(c) {
+                for &j in colouring.group(c) {
                     let inv = 1.0 / self.increments[j];
                     for p in self.col_ptr[j]..self.col_ptr[j + 1] {
                         let i = self.row_idx[p];
-                        out[p] = (self.r_pert[i] - r0[i]) * inv;
+                        out[p] = match in_structure {
+                            Some(m) if !m[p] => 0.0,
+                            _ => (self.r_pert[i] - r0[i]) * inv,
+                        };
                     }
                     self.y_pert[j] = y[j];
                     self.yp_pert[j] = yp[j];

@@ -93,6 +93,17 @@ pub trait Secondary: Send + Sync {
     ) -> Result<(), EvalError>;
     /// Structural entries (local row, column) of the rows.
     fn pattern_entries(&self) -> Vec<(usize, SecondaryColumn)>;
+    /// Structural entries (local row, local column) of d(rows)/dy': the rows are written
+    /// r = y' − f for the differential unknowns (default: the diagonal of those) and hold no
+    /// y' of the mechanics.
+    fn derivative_entries(&self) -> Vec<(usize, usize)> {
+        self.var_kinds()
+            .iter()
+            .enumerate()
+            .filter(|(_, k)| k.is_differential())
+            .map(|(i, _)| (i, i))
+            .collect()
+    }
     /// Local unknowns the force of air spring `port` depends on (besides its z).
     fn force_dependencies(&self, port: usize) -> Vec<usize>;
     /// Number of root functions.
