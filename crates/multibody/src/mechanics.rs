@@ -149,6 +149,31 @@ fn dofs_of(model: &Model, bodies: &[BodyId]) -> Vec<usize> {
     d
 }
 
+/// Structural entries of d(mechanics rows)/dy' into `b` (a subset of [`mechanics_pattern`]):
+/// q'_k on kinematic row k (r_q = q' − v + Gᵀμ) and, on the dynamic rows, the mass matrix of
+/// each branch (the inverse dynamics of v' couple the coordinates on one path to the ground);
+/// the constraint rows hold no y'.
+pub fn mechanics_derivative_pattern(
+    model: &Model,
+    layout: &MechanicsLayout,
+    b: &mut PatternBuilder,
+) {
+    for k in 0..model.nv() {
+        b.add(layout.q + k, layout.q + k);
+    }
+    for (i, body) in model.tree.bodies().iter().enumerate().skip(1) {
+        if body.nv == 0 {
+            continue;
+        }
+        let d = model.tree.supporting_dofs(BodyId(i));
+        for &c in &d {
+            for &r in &d {
+                b.add(layout.v + r, layout.v + c);
+            }
+        }
+    }
+}
+
 /// Declares the structural non-zeros of the mechanical rows. `input_cols[k]` lists the DAE
 /// columns that model input k depends on (e.g. the bellows pressure and the coordinates of the
 /// probe bodies).

@@ -11,6 +11,25 @@ use pneumetro_multibody::forces::{Bumpstop, BumpstopLaw, PointPair};
 use pneumetro_multibody::spatial::{Pose, Vec3};
 use pneumetro_multibody::*;
 
+/// A switched vertical bumpstop between the ground and `body`: compression clearance `c` (m),
+/// stiffness `k` (N/m), damping `d` (N·s/m).
+fn ground_stop(body: BodyId, c: f64, k: f64, d: f64) -> Box<Bumpstop> {
+    Box::new(Bumpstop {
+        name: "stop".into(),
+        points: PointPair {
+            a: BodyPoint::new(BodyId::GROUND, Vec3::zeros()),
+            b: BodyPoint::new(body, Vec3::zeros()),
+        },
+        axis: Vec3::z(),
+        reference_m: Vec3::zeros(),
+        compression_clearance_m: c,
+        extension_clearance_m: 1.0,
+        stiffness_n_per_m: k,
+        damping_n_s_per_m: d,
+        law: BumpstopLaw::Switched,
+    })
+}
+
 #[test]
 fn drop_onto_a_switched_bumpstop() {
     let (m, k, c, g) = (
@@ -30,20 +49,7 @@ fn drop_onto_a_switched_bumpstop() {
     ));
     let mut mb = ModelBuilder::new(tb.build().unwrap());
     let body = mb.tree().id("mass").unwrap();
-    mb.add_force(Box::new(Bumpstop {
-        name: "stop".into(),
-        points: PointPair {
-            a: BodyPoint::new(BodyId::GROUND, Vec3::zeros()),
-            b: BodyPoint::new(body, Vec3::zeros()),
-        },
-        axis: Vec3::z(),
-        reference_m: Vec3::zeros(),
-        compression_clearance_m: c,
-        extension_clearance_m: 1.0,
-        stiffness_n_per_m: k,
-        damping_n_s_per_m: 0.0,
-        law: BumpstopLaw::Switched,
-    }));
+    mb.add_force(ground_stop(body, c, k, 0.0));
     let dae = MultibodyDae::new(mb.build().unwrap(), Vec::new());
     let mut opts = SolverOptions::with_tolerances(1e-10, Tolerance::Scalar(1e-12));
     opts.return_on_events = true;
@@ -133,20 +139,7 @@ fn drop_model(m: f64, k: f64, d: f64, c: f64, rod_mass: Option<f64>) -> Multibod
             length_m: 1.0,
         }));
     }
-    mb.add_force(Box::new(Bumpstop {
-        name: "stop".into(),
-        points: PointPair {
-            a: BodyPoint::new(BodyId::GROUND, Vec3::zeros()),
-            b: BodyPoint::new(body, Vec3::zeros()),
-        },
-        axis: Vec3::z(),
-        reference_m: Vec3::zeros(),
-        compression_clearance_m: c,
-        extension_clearance_m: 1.0,
-        stiffness_n_per_m: k,
-        damping_n_s_per_m: d,
-        law: BumpstopLaw::Switched,
-    }));
+    mb.add_force(ground_stop(body, c, k, d));
     MultibodyDae::new(mb.build().unwrap(), Vec::new())
 }
 

@@ -7,7 +7,8 @@ use crate::Vehicle;
 use crate::secondary::{PortState, Secondary, SecondaryColumn};
 use pneumetro_dae::{Dae, EvalError, EventAction, Pattern, PatternBuilder, VarKind};
 use pneumetro_multibody::mechanics::{
-    MechanicsLayout, mechanics_kinematics, mechanics_pattern, mechanics_residual,
+    MechanicsLayout, mechanics_derivative_pattern, mechanics_kinematics, mechanics_pattern,
+    mechanics_residual,
 };
 use pneumetro_multibody::{
     BodyId, Data, ModeSwitch, consistent_accelerations, force_element_roots, forward_kinematics,
@@ -119,20 +120,7 @@ impl<S: Secondary> VehicleDae<S> {
         }
         let derivative_pattern = {
             let mut d = PatternBuilder::new(n);
-            for k in 0..model.nv() {
-                d.add(layout.q + k, layout.q + k);
-            }
-            for (i, body) in model.tree().bodies().iter().enumerate().skip(1) {
-                if body.nv == 0 {
-                    continue;
-                }
-                let dofs = model.tree().supporting_dofs(BodyId(i));
-                for &c in &dofs {
-                    for &r in &dofs {
-                        d.add(layout.v + r, layout.v + c);
-                    }
-                }
-            }
+            mechanics_derivative_pattern(model, &layout, &mut d);
             for (r, c) in secondary.derivative_entries() {
                 d.add(sec_offset + r, sec_offset + c);
             }

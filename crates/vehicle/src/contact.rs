@@ -38,9 +38,9 @@ pub trait ContactProvider: Send + Sync {
 #[derive(Clone, Debug)]
 pub struct WheelRailContact {
     /// Contact geometry tables and settings.
-    pub model: std::sync::Arc<pneumetro_wheelrail::contact::WheelsetContactModel>,
+    pub model: Arc<pneumetro_wheelrail::contact::WheelsetContactModel>,
     /// Rail positions along the track (irregularities, twist rig).
-    pub rails: std::sync::Arc<dyn pneumetro_wheelrail::contact::RailInput>,
+    pub rails: Arc<dyn pneumetro_wheelrail::contact::RailInput>,
 }
 
 impl WheelRailContact {
@@ -49,13 +49,13 @@ impl WheelRailContact {
     pub fn s1002_60e1(
         radius_m: f64,
         settings: pneumetro_wheelrail::contact::ContactSettings,
-        rails: std::sync::Arc<dyn pneumetro_wheelrail::contact::RailInput>,
+        rails: Arc<dyn pneumetro_wheelrail::contact::RailInput>,
     ) -> Result<Self, String> {
         let geometry = s1002_60e1_geometry(radius_m).map_err(|e| e.to_string())?;
         let model = pneumetro_wheelrail::contact::WheelsetContactModel::new(geometry, settings)
             .map_err(|e| e.to_string())?;
         Ok(Self {
-            model: std::sync::Arc::new(model),
+            model: Arc::new(model),
             rails,
         })
     }
