@@ -1,6 +1,6 @@
 //! `pneumetro modes`: linearised modes of a vehicle about its static equilibrium.
 
-use crate::common::{CliError, Global};
+use crate::cli::common::{CliError, Global};
 use pneumetro_output::Value;
 use pneumetro_output::markdown::{Table, sig};
 use pneumetro_vehicle::VehicleError;

@@ -1,7 +1,7 @@
 //! `pneumetro synth`: synthetic measured datasets for testing the identification (the
 //! generator lives in `pneumetro-identify`).
 
-use crate::common::{CliError, Global};
+use crate::cli::common::{CliError, Global};
 use pneumetro_identify::synth::{
     EFFECTS, Protocol, ProtocolOptions, SynthError, write_dataset_sized,
 };

@@ -1,7 +1,7 @@
 //! `pneumetro rig`: the air-spring rig (thesis chapters 2–3). Argument parsing only; the logic is
 //! `pneumetro_pneumatic::rig::command`.
 
-use crate::common::{CliError, Global};
+use crate::cli::common::{CliError, Global};
 use pneumetro_pneumatic::flow::enthalpy::EntryTemperature;
 use pneumetro_pneumatic::rig::{self, RigCommand, RigError};
 use std::path::PathBuf;

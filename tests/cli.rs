@@ -190,10 +190,7 @@ fn dqq_solver_settings_are_checked_against_their_range() {
     // the standing car's tolerance and regularisation are scenario parameters; a value outside
     // the range is refused with the field and the range named, before any run starts
     let dir = scratch("dqq_settings");
-    let car = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../vehicles/metro_reference.toml"
-    );
+    let car = concat!(env!("CARGO_MANIFEST_DIR"), "/vehicles/metro_reference.toml");
     for (set, range) in [
         (
             "orifice_dp_small_pa=-1",
@@ -216,10 +213,7 @@ fn dqq_solver_settings_are_checked_against_their_range() {
 #[test]
 fn modes_of_the_reference_car_and_of_a_missing_file() {
     let dir = scratch("modes");
-    let car = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../vehicles/metro_reference.toml"
-    );
+    let car = concat!(env!("CARGO_MANIFEST_DIR"), "/vehicles/metro_reference.toml");
     let o = pneumetro(&dir, &["modes", car, "--out", "m"]);
     assert_eq!(code(&o), 0, "{}", stderr(&o));
     let text = stdout(&o);
@@ -237,10 +231,7 @@ fn modes_of_the_reference_car_and_of_a_missing_file() {
 #[test]
 fn loading_scenario_writes_its_files_and_accounts_for_the_air() {
     let dir = scratch("loading");
-    let car = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../vehicles/metro_reference.toml"
-    );
+    let car = concat!(env!("CARGO_MANIFEST_DIR"), "/vehicles/metro_reference.toml");
     let o = pneumetro(
         &dir,
         &[

@@ -22,7 +22,7 @@ fn pneumetro(dir: &std::path::Path, args: &[&str]) -> Output {
 
 fn car() -> String {
     std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("../../vehicles/metro_reference.toml")
+        .join("vehicles/metro_reference.toml")
         .display()
         .to_string()
 }

@@ -1,6 +1,6 @@
 //! `pneumetro perf`: the benchmark table and the batch speed-up.
 
-use crate::common::{CliError, Global};
+use crate::cli::common::{CliError, Global};
 use pneumetro_scenario::Registry;
 use pneumetro_scenario::perf::{PerfError, batch_speedup, render, run_benchmarks, select};
 use std::path::PathBuf;

@@ -1,7 +1,7 @@
 //! `pneumetro identify`: fit the rig model to measured data and diagnose what it misses
 //! (the logic lives in `pneumetro-identify`).
 
-use crate::common::{CliError, Global};
+use crate::cli::common::{CliError, Global};
 use pneumetro_identify::dataset::Dataset;
 use pneumetro_identify::report::write_report;
 use pneumetro_identify::workflow::{IdentifyOptions, identify};

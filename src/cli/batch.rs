@@ -1,6 +1,6 @@
 //! `pneumetro batch`: a batch file of scenarios × vehicles × sweeps, in parallel.
 
-use crate::common::{CliError, Global};
+use crate::cli::common::{CliError, Global};
 use pneumetro_scenario::Registry;
 use pneumetro_scenario::batch::{BatchOptions, RUNS_DIR, Shard, load_batch, run_batch};
 use std::path::PathBuf;
@@ -65,9 +65,7 @@ pub fn run(args: Args, g: &Global) -> Result<(), CliError> {
             let file = if study.batch_file.exists() {
                 study.batch_file.clone()
             } else {
-                std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
-                    .join("../..")
-                    .join(&study.batch_file)
+                std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(&study.batch_file)
             };
             (file, Some(study.out_dir.clone()))
         }

@@ -1,6 +1,6 @@
 //! `pneumetro merge`: joins the tables of a batch's shares.
 
-use crate::common::{CliError, Global};
+use crate::cli::common::{CliError, Global};
 use pneumetro_scenario::batch::merge;
 use std::path::PathBuf;
 

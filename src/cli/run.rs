@@ -1,6 +1,6 @@
 //! `pneumetro run`: one scenario into one directory.
 
-use crate::common::{CliError, Global};
+use crate::cli::common::{CliError, Global};
 use pneumetro_output::Value;
 use pneumetro_output::markdown::sig;
 use pneumetro_scenario::batch::{CliValue, DONE_FILE, execute_into, plan_single};

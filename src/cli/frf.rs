@@ -2,7 +2,7 @@
 //! PSD prediction of the ISO 2631-1 W_k weighted floor acceleration (the comfort test of
 //! thesis §4.2.4 in the frequency domain).
 
-use crate::common::{CliError, Global};
+use crate::cli::common::{CliError, Global};
 use pneumetro_comfort::Weighting;
 use pneumetro_output::csv::{Column, CsvWriter};
 use pneumetro_output::markdown::{Table, sig};
