@@ -8,8 +8,8 @@
 //! This crate is the library facade over the workspace crates and the `pneumetro` binary.
 
 pub use pneumetro_comfort as comfort;
+pub use pneumetro_experiment as experiment;
 pub use pneumetro_identify as identify;
 pub use pneumetro_output as output;
 pub use pneumetro_pneumatic as pneumatic;
-pub use pneumetro_scenario as scenario;
 pub use pneumetro_vehicle as vehicle;

@@ -174,7 +174,7 @@ fn batch_without_a_file_plans_the_default_study() {
 
 #[test]
 fn compare_is_a_scenario_that_checks_its_parameters() {
-    // `run compare` runs the morphology batch (see crates/scenario/tests/compare.rs for a
+    // `run compare` runs the morphology batch (see crates/experiment/tests/compare.rs for a
     // quick run); a bad value is refused before any run starts
     let dir = scratch("compare");
     let args = ["run", "compare", "--set", "jobs=-1", "--out", "o"];

@@ -1,8 +1,8 @@
 //! `pneumetro batch`: a batch file of scenarios × vehicles × sweeps, in parallel.
 
 use crate::cli::common::{CliError, Global};
-use pneumetro_scenario::Registry;
-use pneumetro_scenario::batch::{BatchOptions, RUNS_DIR, Shard, load_batch, run_batch};
+use pneumetro_experiment::Registry;
+use pneumetro_experiment::batch::{BatchOptions, RUNS_DIR, Shard, load_batch, run_batch};
 use std::path::PathBuf;
 
 /// Run a batch of scenarios × vehicles × parameter sweeps in parallel
@@ -20,7 +20,7 @@ Input: a batch file (TOML; paths relative to it):
     t_end_s = 60
     [group.sweep]                   # lists of values
     heat_transfer_w_per_k = [0, 1, 10, 1e4]
-Without BATCH, runs the default study crates/scenario/batches/default_study.toml (thesis\nchapter 4 on the reference car: loading, ΔQ/Q, leak sweep) into results/default_study/.
+Without BATCH, runs the default study crates/experiment/batches/default_study.toml (thesis\nchapter 4 on the reference car: loading, ΔQ/Q, leak sweep) into results/default_study/.
 
 Outputs (in --out DIR):
   runs/<scenario>-<vehicle>-<hash>/   one directory per run, named by the SHA-256 of its

@@ -1,8 +1,8 @@
 //! What every subcommand shares: global options, errors and exit codes.
 
+use pneumetro_experiment::batch::{PlanError, ProgressMode};
+use pneumetro_experiment::{InputError, RunError};
 use pneumetro_output::OutputError;
-use pneumetro_scenario::batch::{PlanError, ProgressMode};
-use pneumetro_scenario::{InputError, RunError};
 use std::process::ExitCode;
 
 /// Shown at the end of `pneumetro --help`.

@@ -1,7 +1,7 @@
 //! `pneumetro merge`: joins the tables of a batch's shares.
 
 use crate::cli::common::{CliError, Global};
-use pneumetro_scenario::batch::merge;
+use pneumetro_experiment::batch::merge;
 use std::path::PathBuf;
 
 /// Join the batch tables of several shards into one table

@@ -1,8 +1,8 @@
 //! `pneumetro perf`: the benchmark table and the batch speed-up.
 
 use crate::cli::common::{CliError, Global};
-use pneumetro_scenario::Registry;
-use pneumetro_scenario::perf::{PerfError, batch_speedup, render, run_benchmarks, select};
+use pneumetro_experiment::Registry;
+use pneumetro_experiment::perf::{PerfError, batch_speedup, render, run_benchmarks, select};
 use std::path::PathBuf;
 
 /// Run the registered benchmarks and print their speed

@@ -1,10 +1,10 @@
 //! `pneumetro run`: one scenario into one directory.
 
 use crate::cli::common::{CliError, Global};
+use pneumetro_experiment::batch::{CliValue, DONE_FILE, execute_into, plan_single};
+use pneumetro_experiment::{ParamDefault, ParamKind, RawValue, Registry, VehicleUse};
 use pneumetro_output::Value;
 use pneumetro_output::markdown::sig;
-use pneumetro_scenario::batch::{CliValue, DONE_FILE, execute_into, plan_single};
-use pneumetro_scenario::{ParamDefault, ParamKind, RawValue, Registry, VehicleUse};
 use std::path::{Path, PathBuf};
 
 /// Run one scenario and write its results into a directory

@@ -10,27 +10,17 @@
 //! - [`contact`]: how a wheel/rail contact model plugs in.
 //! - [`cosim`]: the same car co-simulated (mechanics and pneumatics exchanging every 1 ms),
 //!   for comparison with the monolithic DAE.
-//! - [`loading`]: the loading/unloading in station scenario (thesis §4.2.3).
-//! - [`track_run`]: the car running along a track with wheel/rail contact; [`curve`] (thesis
-//!   §4.2.2) and [`comfort_run`] (§4.2.4) build on it.
 
 pub mod assembly;
 pub mod build;
-pub mod comfort_run;
 pub mod contact;
 pub mod cosim;
-pub mod curve;
-pub mod dqq;
 pub mod equilibrium;
 mod error;
 pub mod frequency_response;
-pub mod leak;
-pub mod loading;
 pub mod modes;
-mod sampled_run;
 pub mod secondary;
 pub mod spec;
-pub mod track_run;
 
 pub use assembly::VehicleDae;
 pub use build::{AirSpringPort, BuildOptions, LeverPort, ModelExtension, Sensor, Vehicle};

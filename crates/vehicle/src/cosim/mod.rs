@@ -16,11 +16,10 @@
 //! exchange time t_n both subsystems hand over their outputs at t_n, then both integrate
 //! over [t_n, t_n + H] with the other's outputs of t_n.
 //!
-//! [`study`] runs the ΔQ/Q twist test both ways and measures the co-simulation error against a
-//! tight-tolerance monolithic reference.
+//! The experiment crate's co-simulation study runs the ΔQ/Q twist test both ways and measures
+//! the co-simulation error against a tight-tolerance monolithic reference.
 
 pub mod parts;
-pub mod study;
 
 pub use parts::{MechanicsPart, PneumaticPart, PortExtrapolation};
 

@@ -14,10 +14,12 @@
 //! places its frame; with `type = "track"` the body moves with 6 dof relative to its own track
 //! frame at the vehicle abscissa plus `offset_m`.
 
+mod edits;
 mod entries;
 mod include;
 mod merge;
 
+pub use edits::{CircuitEdits, LeakEdit, with_circuit_option};
 pub use entries::*;
 pub use include::{MAX_EXTENDS_DEPTH, read_with_extends};
 pub use merge::merge_tables;
