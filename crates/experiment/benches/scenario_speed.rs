@@ -239,6 +239,7 @@
 //! with a restart at every valve switch, and dqq and leak first with 4 Newton iterations per
 //! step.
 
+use pneumetro_experiment::contract::NullSink;
 use pneumetro_experiment::experiments::comfort::floor_sensors::{ComfortRunScenario, run_comfort};
 use pneumetro_experiment::experiments::curve::curve_metrics::{CurveScenario, run_curve};
 use pneumetro_experiment::experiments::dqq::standing_car::{DqqScenario, DqqSetup};
@@ -309,14 +310,13 @@ fn main() {
             ("dqq no valves", CircuitEdits::no_valves(), 0.158),
         ] {
             for &(iters, tag) in newton_variants {
-                let default = DqqScenario::default();
-                let sc = DqqScenario {
+                let mut sc = DqqScenario {
                     circuit: circuit.clone(),
-                    max_newton_iters: iters.unwrap_or(default.max_newton_iters),
-                    ..default
+                    ..Default::default()
                 };
+                sc.solver.max_newton_iters = iters.unwrap_or(sc.solver.max_newton_iters);
                 let label = format!("{label}{tag}");
-                match DqqSetup::new(&spec, &sc).and_then(|s| s.run(&mut |_, _| Ok(()))) {
+                match DqqSetup::new(&spec, &sc).and_then(|s| s.run(&mut NullSink)) {
                     Ok(r) => line(
                         &label,
                         r.t_end_s,
@@ -333,7 +333,7 @@ fn main() {
         for &(iters, tag) in newton_variants {
             let mut sc = LeakScenario::default();
             if let Some(n) = iters {
-                sc.car.max_newton_iters = n;
+                sc.car.solver.max_newton_iters = n;
             }
             let label = format!("leak C = 1e-9{tag}");
             match run_leak(&spec, &sc) {

@@ -6,6 +6,7 @@
 use pneumetro_experiment::experiments::dqq::standing_car::{
     DqqScenario, DqqSetup, EN14363_DQQ_LIMIT,
 };
+use pneumetro_experiment::solver::SolverSettings;
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::spec::CircuitEdits;
 use std::path::PathBuf;
@@ -22,7 +23,7 @@ fn main() {
     let rtol: f64 = args
         .next()
         .and_then(|s| s.parse().ok())
-        .unwrap_or(DqqScenario::default().rtol);
+        .unwrap_or(DqqScenario::default().solver.rtol);
     let spec = VehicleSpec::from_file(&vehicle).unwrap_or_else(|e| {
         eprintln!("{e}");
         std::process::exit(2)
@@ -33,9 +34,12 @@ fn main() {
     ] {
         let sc = DqqScenario {
             t_end_s: t_end,
-            rtol,
             circuit,
             ..Default::default()
+        };
+        let sc = DqqScenario {
+            solver: SolverSettings { rtol, ..sc.solver },
+            ..sc
         };
         let setup = match DqqSetup::new(&spec, &sc) {
             Ok(s) => s,
@@ -45,7 +49,7 @@ fn main() {
             }
         };
         let mut last_print = 0.0;
-        let res = setup.run(&mut |t, row| {
+        let res = setup.run(&mut |t: f64, row: &[f64]| {
             if t - last_print >= 5.0 {
                 last_print = t;
                 let nw = setup.wheels().len();

@@ -40,20 +40,18 @@ fn main() {
         },
         _ => CircuitEdits::default(),
     };
-    let sc = DqqScenario {
+    let mut sc = DqqScenario {
         t_end_s: t_end,
         circuit,
-        rtol,
         ..Default::default()
     };
-    let sc = DqqScenario {
-        atol_mechanics: atol_mechanics.unwrap_or(sc.atol_mechanics),
-        orifice_dp_small_pa: dp_small.or(sc.orifice_dp_small_pa),
-        bogie_rate_atol_factor: bogie_factor.unwrap_or(sc.bogie_rate_atol_factor),
-        wheelset_rate_atol_factor: wheelset_factor.unwrap_or(sc.wheelset_rate_atol_factor),
-        max_newton_iters: max_newton_iters.unwrap_or(sc.max_newton_iters),
-        ..sc
-    };
+    let s = &mut sc.solver;
+    s.rtol = rtol;
+    s.atol_mechanics = atol_mechanics.unwrap_or(s.atol_mechanics);
+    s.orifice_dp_small_pa = dp_small.or(s.orifice_dp_small_pa);
+    s.bogie_rate_atol_factor = bogie_factor.unwrap_or(s.bogie_rate_atol_factor);
+    s.wheelset_rate_atol_factor = wheelset_factor.unwrap_or(s.wheelset_rate_atol_factor);
+    s.max_newton_iters = max_newton_iters.unwrap_or(s.max_newton_iters);
     let setup = DqqSetup::new(&spec, &sc).unwrap_or_else(|e| {
         eprintln!("{e}");
         std::process::exit(1)
@@ -90,7 +88,7 @@ fn main() {
         .collect();
     let mut at_12 = Vec::new();
     let mut last = Vec::new();
-    let result = setup.run(&mut |t, row| {
+    let result = setup.run(&mut |t: f64, row: &[f64]| {
         let v: Vec<f64> = dqq_cols.iter().map(|&k| row[k]).collect();
         if (t - 12.0).abs() < 1e-9 {
             at_12 = v.clone();

@@ -7,6 +7,7 @@
 //!
 //! `cargo run --release -p pneumetro-vehicle --example leak -- [VEHICLE.toml] [T_END_S] [C | valve_stuck_admission | deflated_bellows ...]`
 
+use pneumetro_experiment::contract::Choice;
 use pneumetro_experiment::experiments::leak::failure_cases::{
     DEFAULT_CONDUCTANCES, Failure, LeakScenario, run_leak,
 };

@@ -68,12 +68,15 @@
 //! benchmark until the physics scenarios register theirs.
 
 pub mod batch;
+pub mod contract;
 mod error;
 pub mod experiments;
 pub mod params;
 pub mod perf;
 mod registry;
 mod run;
+pub mod runner;
+pub mod solver;
 mod toml_input;
 
 pub use error::{InputError, RunError};

@@ -131,6 +131,42 @@ impl RawValue {
     }
 }
 
+impl From<f64> for RawValue {
+    fn from(x: f64) -> Self {
+        RawValue::Float(x)
+    }
+}
+
+impl From<i64> for RawValue {
+    fn from(i: i64) -> Self {
+        RawValue::Integer(i)
+    }
+}
+
+impl From<i32> for RawValue {
+    fn from(i: i32) -> Self {
+        RawValue::Integer(i as i64)
+    }
+}
+
+impl From<bool> for RawValue {
+    fn from(b: bool) -> Self {
+        RawValue::Bool(b)
+    }
+}
+
+impl From<&str> for RawValue {
+    fn from(s: &str) -> Self {
+        RawValue::Text(s.to_string())
+    }
+}
+
+impl From<String> for RawValue {
+    fn from(s: String) -> Self {
+        RawValue::Text(s)
+    }
+}
+
 /// What values a parameter takes.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub enum ParamKind {

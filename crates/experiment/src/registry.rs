@@ -129,10 +129,10 @@ impl Registry {
         r.register(crate::experiments::synthetic::Synthetic);
         r.register_benchmark(crate::experiments::synthetic::benchmark());
         r.register(crate::experiments::loading::Loading);
-        r.register(crate::experiments::dqq::Dqq);
+        r.register_experiment(crate::experiments::dqq::Dqq);
         r.register(crate::experiments::curve::Curve);
         r.register(crate::experiments::comfort::Comfort);
-        r.register(crate::experiments::leak::Leak);
+        r.register_experiment(crate::experiments::leak::Leak);
         r.register(crate::experiments::compare::Compare);
         r.set_default_study(DefaultStudy {
             batch_file: PathBuf::from("crates/experiment/batches/default_study.toml"),
@@ -167,6 +167,11 @@ impl Registry {
         let name = scenario.name().to_string();
         self.planned.remove(&name);
         self.scenarios.insert(name, Arc::new(scenario));
+    }
+
+    /// Adds (or replaces) an experiment of the contract ([`crate::contract::Experiment`]).
+    pub fn register_experiment<E: crate::contract::Experiment>(&mut self, experiment: E) {
+        self.register(crate::runner::Registered(experiment));
     }
 
     /// Declares a scenario name whose physics is missing from this build.

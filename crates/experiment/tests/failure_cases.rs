@@ -3,6 +3,7 @@
 //! figure): shortened runs of 30 s from the static equilibrium of the reference car. The
 //! expected outcomes are physical reasoning stated at each assertion.
 
+use pneumetro_experiment::contract::Choice;
 use pneumetro_experiment::experiments::leak::failure_cases::{
     DEFLATED_CONDUCTANCE, Failure, LeakPoint, LeakRegime, LeakScenario, failure_spec, run_leak,
 };

@@ -61,7 +61,8 @@ pub enum OutputError {
 }
 
 impl OutputError {
-    pub(crate) fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
+    /// An I/O error on `path`.
+    pub fn io(path: impl Into<PathBuf>, source: std::io::Error) -> Self {
         OutputError::Io {
             path: path.into(),
             source,

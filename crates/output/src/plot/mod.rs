@@ -19,7 +19,9 @@
 //! on first use, so plots come out the same on a machine without any installed font. The SVG
 //! names the `sans-serif` family; viewers draw it with their own sans-serif font.
 
+mod chart;
 mod font;
 mod lines;
 
+pub use chart::{Chart, ChartSeries};
 pub use lines::{Axes, Figure, LegendPosition, Series, SeriesStyle, draw, lines};

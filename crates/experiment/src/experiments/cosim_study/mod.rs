@@ -3,10 +3,11 @@
 //! on the same grid; the deviations of ΔQ/Q, the carbody roll angle, the bellows pressures and
 //! the air injected from a tight-tolerance monolithic reference.
 
-use crate::experiments::dqq::standing_car::{DqqError, DqqScenario, DqqSetup};
-use crate::experiments::loading::passenger_load::absolute_tolerances;
-use crate::experiments::vehicle_run::{PneumaticDae, PneumaticWorkspace, start_solver};
-use pneumetro_dae::{Dae, SolverOptions, SolverStats, Tolerance};
+use crate::contract::ExperimentError;
+use crate::experiments::dqq::standing_car::{DqqScenario, DqqSetup};
+use crate::experiments::vehicle_run::{PneumaticDae, PneumaticWorkspace};
+use crate::solver::SolverSettings;
+use pneumetro_dae::{Dae, SolverStats};
 use pneumetro_multibody::force_element_outputs;
 use pneumetro_track::rig::RampShape;
 use pneumetro_vehicle::cosim::{CosimError, CosimOptions, CosimStart, CosimStats, cosimulate};
@@ -19,7 +20,7 @@ use std::time::Instant;
 pub enum StudyError {
     /// Building the standing car or its equilibrium failed.
     #[error(transparent)]
-    Dqq(#[from] DqqError),
+    Dqq(#[from] ExperimentError),
     /// The vehicle has not what the comparison reads.
     #[error(transparent)]
     Vehicle(#[from] VehicleError),
@@ -267,14 +268,12 @@ impl CosimStudy {
         let dae = self.setup.dae();
         let sc = self.setup.scenario();
         let eq = self.setup.equilibrium();
-        let atol = absolute_tolerances(dae, &eq.y, rtol);
-        let mut opts = SolverOptions::with_tolerances(rtol, Tolerance::PerComponent(atol));
-        opts.max_steps = 10_000_000;
+        let settings = SolverSettings::uniform(rtol, 1e-8);
         let fail = |t: f64| move |message: String| StudyError::Monolithic { t, message };
         let mut rec = Recorder::new(&self.setup)?;
         let mut out = Trajectory::default();
         let start = Instant::now();
-        let mut solver = start_solver(dae, opts, &eq.y, &eq.yp).map_err(fail(0.0))?;
+        let mut solver = settings.start(dae, &eq.y, &eq.yp).map_err(fail(0.0))?;
         rec.record(0.0, &eq.y, &mut out).map_err(fail(0.0))?;
         // the ends of the rig ramp (jumps of the rail acceleration) are hit exactly
         let mut corners: Vec<f64> = if sc.rig_height_m != 0.0 {
@@ -330,7 +329,7 @@ impl CosimStudy {
             ))
             .into());
         }
-        let atol = absolute_tolerances(dae, &eq.y, opts.rtol);
+        let atol = SolverSettings::uniform(opts.rtol, 1e-8).absolute_tolerances(dae, &eq.y);
         let mut rec = Recorder::new(&self.setup)?;
         let mut out = Trajectory::default();
         let start = Instant::now();

@@ -11,13 +11,14 @@
 //! maximum magnitude over wheels and time, to compare with the EN 14363 limit 0.6.
 //!
 //! The same standing car (without the rig motion) carries the failure cases of §4.3.5 (see
-//! [`crate::leak`]): [`CircuitEdits`] removes valves or adds leaks to the vehicle's circuit
-//! before it is compiled.
+//! [`crate::experiments::leak`]): [`CircuitEdits`] removes valves or adds leaks to the
+//! vehicle's circuit before it is compiled.
 
-use crate::experiments::loading::passenger_load::{SampleSink, absolute_tolerances};
-use crate::experiments::vehicle_run::{AirColumns, PneumaticDae, push_circuit_log, start_solver};
+use crate::contract::{Channel, Channels, ExperimentError, Sink};
+use crate::experiments::vehicle_run::{AirColumns, PneumaticDae, push_circuit_log};
+use crate::solver::SolverSettings;
 use nalgebra::{DMatrix, DVector};
-use pneumetro_dae::{Bdf, Dae, SolverOptions, SolverProfile, SolverStats, Tolerance};
+use pneumetro_dae::{Bdf, Dae, SolverProfile, SolverStats};
 use pneumetro_multibody::force_element_outputs;
 use pneumetro_multibody::track::Progression;
 use pneumetro_track::rig::RampShape;
@@ -25,8 +26,8 @@ use pneumetro_track::{Rail, RailJack, Track};
 use pneumetro_vehicle::contact::WheelRailContact;
 use pneumetro_vehicle::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
 use pneumetro_vehicle::secondary::{PneumaticOptions, PneumaticSecondary};
-use pneumetro_vehicle::spec::{CircuitEdits, with_circuit_option};
-use pneumetro_vehicle::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
+use pneumetro_vehicle::spec::CircuitEdits;
+use pneumetro_vehicle::{BuildOptions, Vehicle, VehicleDae, VehicleSpec};
 use pneumetro_wheelrail::contact::ContactSettings;
 use std::sync::Arc;
 use std::time::Instant;
@@ -59,63 +60,8 @@ pub struct DqqScenario {
     pub circuit: CircuitEdits,
     /// Sampling interval of the results, s.
     pub output_interval_s: f64,
-    /// Relative tolerance of the integrator (default 1e-5). It must keep the chamber masses
-    /// and internal energies, hence the pressures, below the regularisation of the √Δp orifice
-    /// laws (the circuit's `dp_small_pa`, 10 Pa by default, i.e. 2.5e-5 of the 4 bar absolute
-    /// bellows pressure): at 1e-4 the error test tolerates pressure errors of 40 Pa, the BDF
-    /// predictor of the standing car lands on the √Δp branch of the bellows–tank orifice,
-    /// where Newton's correction flips the sign of the flow at every iteration (convergence
-    /// rate ≈ 1 even with a fresh Jacobian), and about every other step fails. At 1e-5 the
-    /// 60 s twist test takes 6–40× less wall time with the same ΔQ/Q.
-    pub rtol: f64,
-    /// Absolute tolerance of the mechanical coordinates (m, rad; default 1e-7; the velocities
-    /// take it × `velocity_atol_factor`). At rest the velocities are zero, so the relative part of their error
-    /// weights vanishes and this value alone sets the step: 1e-8 made the standing car take
-    /// 4–7 ms steps for the whole run, limited by the wheelsets' pitch and longitudinal
-    /// velocities (creep-damped modes of no consequence for the wheel loads); 1e-6 let the
-    /// pneumatic H2 car with its soft warp mode leave the solution depending on the output
-    /// grid (test `pneumatic_h2_twist_does_not_depend_on_the_output_grid`).
-    pub atol_mechanics: f64,
-    /// Factor on `atol_mechanics` for the velocities (default 10: 1e-6 m/s, rad/s; the
-    /// coordinates at 1e-6 m let the pneumatic H2 twist depend on the output grid, the
-    /// velocities at 1e-6 do not, and they set the step of the standing car).
-    pub velocity_atol_factor: f64,
-    /// Factor on `atol_mechanics` for the wheelset velocities (default 100, as the running
-    /// car): their modes on the contact stiffness are the fastest of the car.
-    pub wheelset_rate_atol_factor: f64,
-    /// Factor on `atol_mechanics` for the bogie velocities (bodies named `bogie…`; default
-    /// 10, as the other velocities). Between 10 and 30 s of the all-valves twist test (the
-    /// front-left safety valve and the front differential valve cycling) the front bogie's
-    /// longitudinal velocity holds 50–77 % of the error sums and the steps are 4–5 ms; at 100
-    /// (1e-5 m/s) the 60 s run takes 17 % fewer steps (5972 → 4974) but 14 % more model
-    /// Jacobians (125 → 142, the larger steps fail Newton more often with a stale matrix), the
-    /// residual count falls by 1.5 % only and the wheelset pitch velocities take over the
-    /// error test; 1000 (with the wheelset velocities at 1e-4) fails Newton 565 times and moves
-    /// ΔQ/Q max to 0.5258. So the default stays.
-    pub bogie_rate_atol_factor: f64,
-    /// Newton iterations per step before the step counts as a convergence failure (IDA's
-    /// default is 4). Every valve switch (134 in the 60 s all-valves run) opens or closes one
-    /// flow element, whose terms the kept model Jacobian (`keep_jacobian_across_events`) then
-    /// lacks: the modified Newton iteration still contracts (rate < 0.9) but needs more than
-    /// four corrections, and at four the step was retried with a fresh finite-difference
-    /// Jacobian (100 residuals and a factorisation) at nearly every switch. The convergence
-    /// test itself is unchanged, so the accepted solutions are as accurate as before. Default
-    /// 8: all valves 125 → 67 Jacobians, 25 298 → 19 068 residuals (Newton + FD), ΔQ/Q max
-    /// 0.4218 → 0.4217; (6, 10, 12, 16 iterations: 22 442, 19 951, 21 289, 20 739 residuals).
-    pub max_newton_iters: usize,
-    /// Absolute tolerance of the contact multipliers, N (default 1e-3; the wheel loads are
-    /// about 40 kN, so their relative tolerance governs).
-    pub atol_multipliers_n: f64,
-    /// Regularisation width of the √Δp laws of the circuit for this run, Pa (the circuit's
-    /// `options.dp_small_pa`; None keeps the circuit file's value, 10 Pa by default). Default
-    /// 40 Pa: with 10 Pa (the 9 mm orifice's pressure drop at Re 4000) Newton's iteration on
-    /// the square-root branch of the bellows–tank orifices fails about once per second of the
-    /// twist test and every failure costs a model Jacobian (all valves, 60 s: 52 convergence
-    /// failures, 312 Jacobians, 60×); with 40 Pa: 9 failures, 130 Jacobians, 121×, ΔQ/Q max
-    /// 0.4219 → 0.4217, no valves 0.1581 both. 40 Pa is a numerical choice, four times the
-    /// physical transition: it lowers the flow only below Δp ≈ 40 Pa (0.5 g/s through the
-    /// orifice), where the standing car's bellows and tank are in quasi-static balance.
-    pub orifice_dp_small_pa: Option<f64>,
+    /// Integrator settings (default [`SolverSettings::standing_car`]).
+    pub solver: SolverSettings,
 }
 
 impl Default for DqqScenario {
@@ -130,46 +76,22 @@ impl Default for DqqScenario {
             position_m: 15.0,
             circuit: CircuitEdits::default(),
             output_interval_s: 0.1,
-            rtol: 1e-5,
-            atol_mechanics: 1e-7,
-            velocity_atol_factor: 10.0,
-            wheelset_rate_atol_factor: 100.0,
-            bogie_rate_atol_factor: 10.0,
-            max_newton_iters: 8,
-            atol_multipliers_n: 1e-3,
-            orifice_dp_small_pa: Some(40.0),
+            solver: SolverSettings::standing_car(),
         }
     }
 }
 
 impl DqqScenario {
     fn check(&self) -> Result<(), String> {
-        let pos = [
+        for (n, v) in [
             ("t_end_s", self.t_end_s),
             ("output_interval_s", self.output_interval_s),
-            ("rtol", self.rtol),
-            ("atol_mechanics", self.atol_mechanics),
-            ("velocity_atol_factor", self.velocity_atol_factor),
-            ("wheelset_rate_atol_factor", self.wheelset_rate_atol_factor),
-            ("bogie_rate_atol_factor", self.bogie_rate_atol_factor),
-            ("atol_multipliers_n", self.atol_multipliers_n),
-        ];
-        for (n, v) in pos {
+        ] {
             if !(v.is_finite() && v > 0.0) {
                 return Err(format!("{n} = {v} must be finite and > 0"));
             }
         }
-        if let Some(v) = self.orifice_dp_small_pa
-            && !(v.is_finite() && v > 0.0)
-        {
-            return Err(format!("orifice_dp_small_pa = {v} must be finite and > 0"));
-        }
-        if !(1..=50).contains(&self.max_newton_iters) {
-            return Err(format!(
-                "max_newton_iters = {} must be in 1 … 50",
-                self.max_newton_iters
-            ));
-        }
+        self.solver.check()?;
         if !(self.rig_start_s.is_finite()
             && self.rig_start_s >= 0.0
             && self.rig_end_s.is_finite()
@@ -224,28 +146,6 @@ impl DqqScenario {
             RampShape::Smooth => tau * tau * (3.0 - 2.0 * tau) * self.rig_height_m,
         }
     }
-}
-
-/// Why a standing-car run failed.
-#[derive(Debug, thiserror::Error)]
-pub enum DqqError {
-    /// The vehicle description is invalid.
-    #[error(transparent)]
-    Vehicle(#[from] VehicleError),
-    /// A parameter is out of range.
-    #[error("standing-car scenario: {0}")]
-    Parameter(String),
-    /// The equilibrium did not converge.
-    #[error(transparent)]
-    Equilibrium(#[from] pneumetro_vehicle::equilibrium::EquilibriumError),
-    /// The integration failed at time `t`.
-    #[error("integration failed at t = {t:.6} s: {message}")]
-    Solver {
-        /// Time reached, s.
-        t: f64,
-        /// Solver message.
-        message: String,
-    },
 }
 
 /// Cumulative solver counters at one sample time of a standing-car run.
@@ -326,20 +226,17 @@ impl DqqRun {
 pub fn dqq_dae(
     spec: &VehicleSpec,
     sc: &DqqScenario,
-) -> Result<(VehicleDae<PneumaticSecondary>, Arc<Track>), DqqError> {
-    sc.check().map_err(DqqError::Parameter)?;
-    let mut spec = sc.circuit.apply(spec)?;
-    if let Some(dp) = sc.orifice_dp_small_pa {
-        spec = with_circuit_option(&spec, "dp_small_pa", dp.into())?;
-    }
+) -> Result<(VehicleDae<PneumaticSecondary>, Arc<Track>), ExperimentError> {
+    sc.check().map_err(ExperimentError::Parameter)?;
+    let spec = sc.solver.apply_to(sc.circuit.apply(spec)?)?;
     let radius = spec
         .wheelsets
         .first()
         .map(|w| w.wheel_radius_m)
-        .ok_or_else(|| DqqError::Parameter("the vehicle has no [[wheelset]]".into()))?;
-    let track = Arc::new(sc.track().map_err(DqqError::Parameter)?);
+        .ok_or_else(|| ExperimentError::Parameter("the vehicle has no [[wheelset]]".into()))?;
+    let track = Arc::new(sc.track().map_err(ExperimentError::Parameter)?);
     let contact = WheelRailContact::s1002_60e1(radius, ContactSettings::default(), track.clone())
-        .map_err(DqqError::Parameter)?;
+        .map_err(ExperimentError::Parameter)?;
     let opts = BuildOptions {
         track: track.clone(),
         progression: Progression::stationary(sc.position_m),
@@ -362,8 +259,11 @@ pub struct DqqSetup {
     dae: VehicleDae<PneumaticSecondary>,
     scenario: DqqScenario,
     equilibrium: Equilibrium,
-    channels: Vec<(String, String)>,
+    channels: Channels,
     wheels: Vec<String>,
+    /// Channels of the wheel loads Q and of ΔQ/Q, per wheel.
+    q_channels: Vec<Channel>,
+    dqq_channels: Vec<Channel>,
     q_outputs: Vec<usize>,
     bumpstop_outputs: Vec<usize>,
     cb_coords: Vec<usize>,
@@ -372,12 +272,13 @@ pub struct DqqSetup {
 
 impl DqqSetup {
     /// Builds the model and solves its static equilibrium (rig at rest, level rails).
-    pub fn new(spec: &VehicleSpec, sc: &DqqScenario) -> Result<Self, DqqError> {
+    pub fn new(spec: &VehicleSpec, sc: &DqqScenario) -> Result<Self, ExperimentError> {
         let (dae, _track) = dqq_dae(spec, sc)?;
         let equilibrium = solve_equilibrium(&dae, &EquilibriumOptions::default())?;
         let vehicle = dae.vehicle();
         let model = &vehicle.model;
-        let mut channels: Vec<(String, String)> = vec![("rig.displacement_m".into(), "m".into())];
+        let mut channels = Channels::new();
+        channels.push("rig.displacement_m", "m");
         let mut wheels = Vec::new();
         let mut q_outputs = Vec::new();
         for (k, n) in model.output_names().iter().enumerate() {
@@ -388,21 +289,23 @@ impl DqqSetup {
             }
         }
         if wheels.is_empty() {
-            return Err(DqqError::Parameter(
+            return Err(ExperimentError::Parameter(
                 "the vehicle has no wheel on rails (no wheel load output `*.q_n`)".into(),
             ));
         }
-        for w in &wheels {
-            channels.push((format!("{w}.q_n"), "N".into()));
-        }
-        for w in &wheels {
-            channels.push((format!("{w}.dqq"), "1".into()));
-        }
+        let q_channels: Vec<Channel> = wheels
+            .iter()
+            .map(|w| channels.push(format!("{w}.q_n"), "N"))
+            .collect();
+        let dqq_channels: Vec<Channel> = wheels
+            .iter()
+            .map(|w| channels.push(format!("{w}.dqq"), "1"))
+            .collect();
         for a in &vehicle.air_springs {
-            channels.push((format!("{}.z_m", a.name), "m".into()));
+            channels.push(format!("{}.z_m", a.name), "m");
         }
         for l in &vehicle.levers {
-            channels.push((format!("{}.lever_m", l.name), "m".into()));
+            channels.push(format!("{}.lever_m", l.name), "m");
         }
         let tree = model.tree();
         let cb_coords: Vec<usize> = match tree.id("carbody").map(|id| tree.body(id)) {
@@ -410,19 +313,19 @@ impl DqqSetup {
             _ => Vec::new(),
         };
         if !cb_coords.is_empty() {
-            channels.push(("carbody.z_m".into(), "m".into()));
-            channels.push(("carbody.roll_rad".into(), "rad".into()));
+            channels.push("carbody.z_m", "m");
+            channels.push("carbody.roll_rad", "rad");
         }
         let mut bumpstop_outputs = Vec::new();
         for (k, f) in model.forces().iter().enumerate() {
             let names = f.output_names();
             if names.len() == 2 && names[0] == "displacement_m" && names[1] == "force_n" {
                 bumpstop_outputs.push(model.force_offsets(k).2 + 1);
-                channels.push((format!("{}.force_n", f.name()), "N".into()));
+                channels.push(format!("{}.force_n", f.name()), "N");
             }
         }
         for c in dae.secondary().circuit().log_channels() {
-            channels.push((c.name.clone(), c.unit.to_string()));
+            channels.push(c.name.clone(), c.unit.to_string());
         }
         let mut setup = Self {
             dae,
@@ -430,6 +333,8 @@ impl DqqSetup {
             equilibrium,
             channels,
             wheels,
+            q_channels,
+            dqq_channels,
             q_outputs,
             bumpstop_outputs,
             cb_coords,
@@ -440,14 +345,14 @@ impl DqqSetup {
         let mut log = vec![0.0; setup.dae.secondary().circuit().log_channels().len()];
         let y0 = setup.equilibrium.y.clone();
         setup.record(0.0, &y0, &mut ws, &mut row, &mut log)?;
-        setup.q0 = row[1..1 + setup.wheels.len()].to_vec();
+        setup.q0 = setup.q_channels.iter().map(|c| c.of(&row)).collect();
         if let Some((w, q)) = setup
             .wheels
             .iter()
             .zip(&setup.q0)
             .find(|(_, q)| !(q.is_finite() && **q > 0.0))
         {
-            return Err(DqqError::Parameter(format!(
+            return Err(ExperimentError::Parameter(format!(
                 "wheel {w} carries no load at the static equilibrium (Q₀ = {q} N)"
             )));
         }
@@ -464,8 +369,8 @@ impl DqqSetup {
         &self.equilibrium
     }
 
-    /// Reported channels: (name with unit suffix, SI unit).
-    pub fn channels(&self) -> &[(String, String)] {
+    /// Reported channels.
+    pub fn channels(&self) -> &Channels {
         &self.channels
     }
 
@@ -491,14 +396,15 @@ impl DqqSetup {
         ws: &mut <VehicleDae<PneumaticSecondary> as Dae>::Workspace,
         row: &mut Vec<f64>,
         circuit_log: &mut [f64],
-    ) -> Result<(), DqqError> {
+    ) -> Result<(), ExperimentError> {
         let dae = &self.dae;
         let model = &dae.vehicle().model;
         // the valve and bumpstop modes of the state (the flows of the log are gated by them)
-        dae.init_modes(t, y, ws).map_err(|e| DqqError::Solver {
-            t,
-            message: e.to_string(),
-        })?;
+        dae.init_modes(t, y, ws)
+            .map_err(|e| ExperimentError::Solver {
+                t,
+                message: e.to_string(),
+            })?;
         let lambda = &y[dae.layout().lambda..dae.layout().lambda + model.nc()];
         let inputs = std::mem::take(&mut ws.inputs);
         force_element_outputs(model, &mut ws.data, t, &inputs, lambda);
@@ -581,64 +487,23 @@ impl DqqSetup {
         solver.reinit(t, &y, &yp).map_err(|e| e.to_string())
     }
 
-    /// Absolute tolerances of the run: the circuit's own scales times rtol (chamber masses
-    /// and energies, flows, accounts), `atol_mechanics` for the coordinates, × `velocity_atol_factor`
-    /// for the velocities (× `wheelset_rate_atol_factor` for the wheelset velocities), `atol_multipliers_n` for
-    /// the constraint multipliers.
-    pub fn absolute_tolerances(&self) -> Vec<f64> {
-        let dae = &self.dae;
-        let sc = &self.scenario;
-        let mut atol = absolute_tolerances(dae, &self.equilibrium.y, sc.rtol);
-        let model = &dae.vehicle().model;
-        let layout = *dae.layout();
-        let (nv, nc) = (model.nv(), model.nc());
-        atol[layout.q..layout.q + nv].fill(sc.atol_mechanics);
-        atol[layout.v..layout.v + nv].fill(sc.atol_mechanics * sc.velocity_atol_factor);
-        for start in [layout.mu, layout.lambda] {
-            atol[start..start + nc].fill(sc.atol_multipliers_n);
-        }
-        let atol_bogie = sc.atol_mechanics * sc.bogie_rate_atol_factor;
-        for k in 0..nv {
-            if model.tree().coordinate_name(k).starts_with("bogie") {
-                atol[layout.v + k] = atol_bogie;
-            }
-        }
-        let atol_ws = sc.atol_mechanics * sc.wheelset_rate_atol_factor;
-        for w in &dae.vehicle().wheelsets {
-            let prefix = format!("{}.", model.tree().body(w.body).name);
-            for k in 0..nv {
-                if model.tree().coordinate_name(k).starts_with(&prefix) {
-                    atol[layout.v + k] = atol_ws;
-                }
-            }
-        }
-        atol
-    }
-
     /// Integrates the run; `on_sample(t, values)` receives every sample (values in the order of
     /// [`DqqSetup::channels`]) as soon as it is computed. Returns the summary quantities.
-    pub fn run(&self, on_sample: &mut SampleSink<'_>) -> Result<DqqRun, DqqError> {
+    pub fn run(&self, sink: &mut dyn Sink) -> Result<DqqRun, ExperimentError> {
         let dae = &self.dae;
         let sc = &self.scenario;
         let eq = &self.equilibrium;
         let circuit = dae.secondary().circuit();
-        let atol = self.absolute_tolerances();
-        let mut opts = SolverOptions::with_tolerances(sc.rtol, Tolerance::PerComponent(atol));
-        opts.max_steps = 10_000_000;
-        // the valve events switch the terms of one flow element: keep the model Jacobian
-        // across them and let Newton failures refresh it (all valves, 60 s: 545 → 419 model
-        // Jacobians, ΔQ/Q max the same to 1e-4)
-        opts.keep_jacobian_across_events = true;
-        opts.max_jacobian_age = 1000;
-        opts.max_newton_iters = sc.max_newton_iters;
         let fail = |t: f64| {
-            move |e: pneumetro_dae::SolverError| DqqError::Solver {
+            move |e: pneumetro_dae::SolverError| ExperimentError::Solver {
                 t,
                 message: e.to_string(),
             }
         };
-        let mut solver = start_solver(dae, opts, &eq.y, &eq.yp)
-            .map_err(|message| DqqError::Solver { t: 0.0, message })?;
+        let mut solver = sc
+            .solver
+            .start(dae, &eq.y, &eq.yp)
+            .map_err(|message| ExperimentError::Solver { t: 0.0, message })?;
         // the ramp's ends (jumps of the rail velocity or acceleration) are known times: stop
         // there; after a velocity jump, restart from the post-impact state
         let impacts = sc.ramp == RampShape::Linear;
@@ -653,9 +518,9 @@ impl DqqSetup {
         let mut row = Vec::with_capacity(self.channels.len());
         let air = AirColumns::new(circuit, self.channels.len());
         let nw = self.wheels.len();
-        let dqq_cols = 1 + nw..1 + 2 * nw;
         self.record(0.0, &eq.y, &mut ws, &mut row, &mut circuit_log)?;
-        on_sample(0.0, &row).map_err(|m| DqqError::Solver { t: 0.0, message: m })?;
+        sink.sample(0.0, &row)
+            .map_err(|message| ExperimentError::Sink { t: 0.0, message })?;
         let stored0 = air.stored(&row);
         let mut per_wheel = vec![0.0f64; nw];
         let (mut dqq_max, mut dqq_t) = (0.0f64, 0.0);
@@ -665,7 +530,7 @@ impl DqqSetup {
         let mut next_corner = 0;
         // the next corner is a stop time from the start, so that no step (which may run ahead
         // of the output times) crosses it
-        let arm = |solver: &mut Bdf<&PneumaticDae>, next: usize| -> Result<(), DqqError> {
+        let arm = |solver: &mut Bdf<&PneumaticDae>, next: usize| -> Result<(), ExperimentError> {
             match corners.get(next) {
                 Some(&tc) if tc > solver.t_internal() + 1e-12 => {
                     solver.set_stop_time(tc).map_err(fail(solver.t()))
@@ -684,7 +549,7 @@ impl DqqSetup {
                 }
                 if impacts {
                     self.restart_after_impact(&mut solver)
-                        .map_err(|message| DqqError::Solver { t: tc, message })?;
+                        .map_err(|message| ExperimentError::Solver { t: tc, message })?;
                 }
                 arm(&mut solver, next_corner)?;
             }
@@ -698,21 +563,21 @@ impl DqqSetup {
             });
             let y = solver.y().to_vec();
             self.record(t_out, &y, &mut ws, &mut row, &mut circuit_log)?;
-            for (m, v) in per_wheel.iter_mut().zip(&row[dqq_cols.clone()]) {
+            for (m, c) in per_wheel.iter_mut().zip(&self.dqq_channels) {
+                let v = c.of(&row);
                 *m = m.max(v.abs());
                 if v.abs() > dqq_max {
                     dqq_max = v.abs();
                     dqq_t = t_out;
                 }
             }
-            on_sample(t_out, &row).map_err(|m| DqqError::Solver {
-                t: t_out,
-                message: m,
-            })?;
+            sink.sample(t_out, &row)
+                .map_err(|message| ExperimentError::Sink { t: t_out, message })?;
         }
         let wall = start.elapsed().as_secs_f64();
+        sink.solver_stats(sc.t_end_s, &solver.stats());
         Ok(DqqRun {
-            channels: self.channels.iter().map(|c| c.0.clone()).collect(),
+            channels: self.channels.iter().map(|c| c.0.to_string()).collect(),
             times: Vec::new(),
             samples: Vec::new(),
             wheels: self.wheels.clone(),
@@ -735,11 +600,11 @@ impl DqqSetup {
 }
 
 /// Runs the scenario on the vehicle `spec`, keeping every sample.
-pub fn run_dqq(spec: &VehicleSpec, sc: &DqqScenario) -> Result<DqqRun, DqqError> {
+pub fn run_dqq(spec: &VehicleSpec, sc: &DqqScenario) -> Result<DqqRun, ExperimentError> {
     let setup = DqqSetup::new(spec, sc)?;
     let mut times = Vec::new();
     let mut samples = Vec::new();
-    let mut run = setup.run(&mut |t, row| {
+    let mut run = setup.run(&mut |t: f64, row: &[f64]| {
         times.push(t);
         samples.push(row.to_vec());
         Ok(())

@@ -32,7 +32,8 @@
 //!   atmospheric pressure while its levelling valve keeps feeding it, so the car rests on the
 //!   emergency spring (the bumpstop element) of that corner.
 
-use crate::experiments::dqq::standing_car::{DqqError, DqqRun, DqqScenario, DqqSetup};
+use crate::contract::{Choice, ExperimentError};
+use crate::experiments::dqq::standing_car::{DqqRun, DqqScenario, DqqSetup};
 use pneumetro_vehicle::VehicleError;
 use pneumetro_vehicle::VehicleSpec;
 use pneumetro_vehicle::spec::CircuitEdits;
@@ -75,39 +76,16 @@ impl LeakRegime {
     }
 }
 
-/// The failure applied to the front-right air spring.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Default)]
-pub enum Failure {
-    /// Simple leakage of sonic conductance [`LeakScenario::conductance_m3_per_s_pa`] (Fig. 4.20).
-    #[default]
-    Leak,
-    /// Levelling valve stuck in admission (supply port fully open, exhaust closed).
-    ValveStuckAdmission,
-    /// Burst bellows at atmospheric pressure, the corner on its emergency spring.
-    DeflatedBellows,
-}
-
-impl Failure {
-    /// Every failure case, in the order of [`Failure::NAMES`].
-    pub const ALL: [Failure; 3] = [
-        Failure::Leak,
-        Failure::ValveStuckAdmission,
-        Failure::DeflatedBellows,
-    ];
-    /// Names accepted by [`Failure::from_name`].
-    pub const NAMES: [&'static str; 3] = ["leak", "valve_stuck_admission", "deflated_bellows"];
-
-    /// Name used in scenario files and summaries.
-    pub fn name(self) -> &'static str {
-        match self {
-            Failure::Leak => Self::NAMES[0],
-            Failure::ValveStuckAdmission => Self::NAMES[1],
-            Failure::DeflatedBellows => Self::NAMES[2],
-        }
-    }
-    /// The failure called `name`, if any.
-    pub fn from_name(name: &str) -> Option<Self> {
-        Self::ALL.into_iter().find(|f| f.name() == name)
+crate::choice! {
+    /// The failure applied to the front-right air spring.
+    pub enum Failure {
+        /// Simple leakage of sonic conductance [`LeakScenario::conductance_m3_per_s_pa`]
+        /// (Fig. 4.20).
+        Leak = "leak",
+        /// Levelling valve stuck in admission (supply port fully open, exhaust closed).
+        ValveStuckAdmission = "valve_stuck_admission",
+        /// Burst bellows at atmospheric pressure, the corner on its emergency spring.
+        DeflatedBellows = "deflated_bellows",
     }
 }
 
@@ -313,11 +291,11 @@ pub fn equivalent_diameter_m(c: f64) -> f64 {
 }
 
 /// Runs one failure case.
-pub fn run_leak(spec: &VehicleSpec, sc: &LeakScenario) -> Result<LeakPoint, DqqError> {
+pub fn run_leak(spec: &VehicleSpec, sc: &LeakScenario) -> Result<LeakPoint, ExperimentError> {
     let setup = leak_setup(spec, sc)?;
     let mut times = Vec::new();
     let mut samples = Vec::new();
-    let mut run = setup.run(&mut |t, row| {
+    let mut run = setup.run(&mut |t: f64, row: &[f64]| {
         times.push(t);
         samples.push(row.to_vec());
         Ok(())
@@ -328,16 +306,16 @@ pub fn run_leak(spec: &VehicleSpec, sc: &LeakScenario) -> Result<LeakPoint, DqqE
 }
 
 /// The prepared standing car with the failure of `sc`.
-pub fn leak_setup(spec: &VehicleSpec, sc: &LeakScenario) -> Result<DqqSetup, DqqError> {
+pub fn leak_setup(spec: &VehicleSpec, sc: &LeakScenario) -> Result<DqqSetup, ExperimentError> {
     if !(sc.window_s.is_finite() && sc.window_s > 0.0 && sc.window_s < sc.car.t_end_s) {
-        return Err(DqqError::Parameter(format!(
+        return Err(ExperimentError::Parameter(format!(
             "window_s = {} must be in (0, t_end_s = {})",
             sc.window_s, sc.car.t_end_s
         )));
     }
     let c = sc.conductance_m3_per_s_pa;
     if sc.failure == Failure::Leak && !(c.is_finite() && c >= 0.0) {
-        return Err(DqqError::Parameter(format!(
+        return Err(ExperimentError::Parameter(format!(
             "leak sonic conductance {c} m³/(s·Pa) must be finite and ≥ 0"
         )));
     }
@@ -350,12 +328,12 @@ pub fn leak_setup(spec: &VehicleSpec, sc: &LeakScenario) -> Result<DqqSetup, Dqq
 
 /// The vehicle with the scenario's circuit edits and the failure of `sc` in its circuit
 /// (an inline circuit table).
-pub fn failure_spec(spec: &VehicleSpec, sc: &LeakScenario) -> Result<VehicleSpec, DqqError> {
+pub fn failure_spec(spec: &VehicleSpec, sc: &LeakScenario) -> Result<VehicleSpec, ExperimentError> {
     let base = sc.car.circuit.apply(spec)?;
     let file = base.file.as_str();
     let mut table = base.circuit_table()?;
     let invalid =
-        |item: &str, msg: String| DqqError::Vehicle(VehicleError::invalid(file, item, msg));
+        |item: &str, msg: String| ExperimentError::Vehicle(VehicleError::invalid(file, item, msg));
     let mut orifice = toml::Table::new();
     orifice.insert("chamber".into(), sc.chamber.clone().into());
     match sc.failure {
@@ -454,7 +432,7 @@ fn full_conductance(valve: &toml::Value) -> Option<f64> {
 
 /// Sonic conductance of the failure's orifice in the circuit of `spec` (the leak, the burst
 /// bellows' hole or the stuck valve's full opening), m³/(s·Pa).
-pub fn failure_conductance(spec: &VehicleSpec, sc: &LeakScenario) -> Result<f64, DqqError> {
+pub fn failure_conductance(spec: &VehicleSpec, sc: &LeakScenario) -> Result<f64, ExperimentError> {
     Ok(match sc.failure {
         Failure::Leak => sc.conductance_m3_per_s_pa,
         Failure::DeflatedBellows => DEFLATED_CONDUCTANCE,
@@ -485,10 +463,10 @@ pub fn classify(
     sc: &LeakScenario,
     conductance_m3_per_s_pa: f64,
     run: DqqRun,
-) -> Result<LeakPoint, DqqError> {
+) -> Result<LeakPoint, ExperimentError> {
     let col = |name: &str| {
         run.channel(name)
-            .ok_or_else(|| DqqError::Parameter(format!("no channel `{name}` in the run")))
+            .ok_or_else(|| ExperimentError::Parameter(format!("no channel `{name}` in the run")))
     };
     let q = col(&format!("{}.q_n", sc.wheel))?;
     let bump = col(&format!("{}.force_n", sc.bumpstop))?;
@@ -496,7 +474,7 @@ pub fn classify(
         .wheels
         .iter()
         .position(|w| *w == sc.wheel)
-        .ok_or_else(|| DqqError::Parameter(format!("no wheel `{}`", sc.wheel)))?;
+        .ok_or_else(|| ExperimentError::Parameter(format!("no wheel `{}`", sc.wheel)))?;
     let q0 = run.q0_n[wheel_k];
     let flows = |prefix: &str, suffix: &str| -> Vec<usize> {
         run.channels
@@ -526,7 +504,7 @@ pub fn classify(
         .map(|(_, r)| r)
         .collect();
     if window.is_empty() {
-        return Err(DqqError::Parameter(format!(
+        return Err(ExperimentError::Parameter(format!(
             "no sample in the final window of {} s",
             sc.window_s
         )));
