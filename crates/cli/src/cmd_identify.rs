@@ -12,7 +12,7 @@ use std::path::PathBuf;
 #[command(
     long_about = "Fit the rig model to a measured dataset, test the fit, name the mechanism the model misses and measure the gain on held-out data.
 
-Input: DATASET_DIR, a measured dataset (manifest and CSV files, see the measured-data format).
+Input: DATASET_DIR, a measured dataset (manifest and CSV files; format: docs/measured-data.md).
 Outputs (in --out DIR): diagnosis.json (verdict, accepted mechanisms with parameters and 95 %
 intervals, candidates, baseline fit, held-out gain) and report.md with plots."
 )]

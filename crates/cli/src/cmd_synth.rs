@@ -10,7 +10,7 @@ use std::path::PathBuf;
 /// Generate a synthetic measured dataset with one hidden mechanism (or none)
 #[derive(clap::Args)]
 #[command(
-    long_about = "Generate a synthetic measured dataset in the measured-data format: the bench protocol (quasi-static cycles, steps, sine dwells 0.5–20 Hz at two amplitudes, several line configurations) with realistic artefacts and exactly one hidden mechanism, or none.
+    long_about = "Generate a synthetic measured dataset in the measured-data format (docs/measured-data.md): the bench protocol (quasi-static cycles, steps, sine dwells 0.5–20 Hz at two amplitudes, several line configurations) with realistic artefacts and exactly one hidden mechanism, or none.
 
 Inputs: --effect NAME (a mechanism name, `fixture_resonance` for an effect outside the library,
 or `none`), --seed N, --protocol bench|ci (ci: fewer frequencies, shorter slow tests),

@@ -24,8 +24,9 @@ pub fn mean_comfort_standing(a_xp50: f64, a_yp50: f64, a_zp50: f64, a_yp95: f64)
     3.0 * (16.0 * a_xp50 * a_xp50 + 4.0 * a_yp50 * a_yp50 + a_zp50 * a_zp50).sqrt() + 5.0 * a_yp95
 }
 
-/// The EN 12299:2009 mean-comfort scale (as coded by the public EN 12299 implementation the
-/// project's reference notes cite; the 1999 ENV used the limits 1 / 2 / 4 / 5).
+/// The EN 12299:2009 mean-comfort scale (as coded by the open implementation
+/// `credwood/ride_comfort`, docs/standards.md#en12299-mean-comfort; the 1999 ENV used the
+/// limits 1 / 2 / 4 / 5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord, Serialize, Deserialize)]
 pub enum MeanComfortClass {
     /// N < 1.5.

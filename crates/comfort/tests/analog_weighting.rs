@@ -1,7 +1,7 @@
 //! The exact analog weightings against ISO 8041-1:2017 Annex B (factors and phases at the 37
 //! exact one-third-octave centres 0.1–400 Hz; Wf at its 21 centres 0.02–2 Hz), the ISO 8041-1
 //! Table 1 reference-frequency factors, and the known misprints of public transcriptions
-//! (shared/reference/standards.md §1.3).
+//! (docs/standards.md#weighting-factors).
 
 mod common;
 
@@ -55,8 +55,9 @@ fn annex_b_phases_reproduced_to_print_rounding() {
 
 #[test]
 fn reference_frequency_factors() {
-    // ISO 8041-1 Table 1 at 100 rad/s (15.915 Hz): Wd 0.1261, Wc 0.5145; recomputed in
-    // standards.md §1.3: Wk 0.7718, We 0.0629, Wj 1.0185, Wb 0.8126; Wf at 2.5 rad/s: 0.3888.
+    // ISO 8041-1 Table 1 at 100 rad/s (15.915 Hz): Wd 0.1261, Wc 0.5145; from the formula
+    // (docs/standards.md#weighting-factors): Wk 0.7718, We 0.0629, Wj 1.0185, Wb 0.8126; Wf at
+    // 2.5 rad/s: 0.3888.
     let f_ref = 100.0 / (2.0 * std::f64::consts::PI);
     for (w, expected, tol) in [
         (Weighting::Wd, 0.1261, 0.00005),
@@ -78,8 +79,8 @@ fn reference_frequency_factors() {
 
 #[test]
 fn nominal_frequency_table_and_known_misprints() {
-    // ISO 2631-1:1997 Table 3 convention (nominal centres), standards.md §1.3 (×1000, 3
-    // significant figures): tested to print rounding.
+    // ISO 2631-1:1997 Table 3 convention (nominal centres), docs/standards.md#weighting-factors
+    // (×1000, 3 significant figures): tested to print rounding.
     for (w, f, expected) in [
         (Weighting::Wk, 0.4, 0.352),
         (Weighting::Wk, 0.5, 0.418),
@@ -117,9 +118,9 @@ fn nominal_frequency_table_and_known_misprints() {
 
 #[test]
 fn en12299_wb_variant_differs_as_documented() {
-    // standards.md §2.1: the EN 12299 implementations' Wb (Q4 0.63, Q5 = Q6 0.8) differs from the
-    // ISO 8041 Wb by up to +13 % at 16 Hz and −7.5 % at 4–5 Hz; ratio 1.00 below 1 Hz and above
-    // 100 Hz.
+    // docs/standards.md#en12299-weightings: the EN 12299 implementations' Wb (Q4 0.63,
+    // Q5 = Q6 0.8) differs from the ISO 8041 Wb by up to +13 % at 16 Hz and −7.5 % at 4–5 Hz;
+    // ratio 1.00 below 1 Hz and above 100 Hz.
     let ratio =
         |f: f64| Weighting::WbEn12299.analog_magnitude(f) / Weighting::Wb.analog_magnitude(f);
     assert!((ratio(16.0) - 1.13).abs() < 0.01, "16 Hz: {}", ratio(16.0));

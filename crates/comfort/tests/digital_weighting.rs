@@ -58,10 +58,10 @@ fn digital_magnitude_inside_iso8041_tolerance_of_annex_b() {
 
 #[test]
 fn digital_magnitude_close_to_analog() {
-    // Tighter than ISO 8041 (standards.md §1.3 suggests ≤ 2 % in 0.5–31.5 Hz): ≤ 1 % up to
-    // 31.6 Hz, ≤ 2 % up to 63.1 Hz, ≤ 5 % up to 80 Hz, at every rate from 200 Hz; ≤ 0.1 % up to
-    // 80 Hz from 2 kHz. The bilinear transform gives −8.7 %, −49 % and −88 % at 31.5, 63 and
-    // 80 Hz for fs = 200 Hz (standards.md §1.3 pitfall 4).
+    // Tighter than ISO 8041 (docs/standards.md#weighting-factors: ≤ 2 % in 0.5–31.5 Hz):
+    // ≤ 1 % up to 31.6 Hz, ≤ 2 % up to 63.1 Hz, ≤ 5 % up to 80 Hz, at every rate from 200 Hz;
+    // ≤ 0.1 % up to 80 Hz from 2 kHz. The bilinear transform gives −8.7 %, −49 % and −88 % at
+    // 31.5, 63 and 80 Hz for fs = 200 Hz (docs/standards.md#weighting-factors).
     let mut worst_200: f64 = 0.0;
     for fs in RATES_HZ {
         for w in WHOLE_BODY {
@@ -201,8 +201,8 @@ fn phase_at_200_hz_is_a_time_shift_plus_a_bounded_residual() {
 #[test]
 fn reference_sine_through_the_digital_filter() {
     // ISO 8041-1 Table 1: 100 rad/s (15.915 Hz), 1 m/s² r.m.s. gives Wk 0.7718, Wd 0.1261,
-    // Wc 0.5145, Wb 0.8126 (standards.md §1.3 and §7 item 2; We 0.0629 and Wj 1.0185 recomputed
-    // there). Within 1 % at 200 Hz, 500 Hz and 1 kHz (10 s warm-up, then 60 s).
+    // Wc 0.5145, Wb 0.8126 (docs/standards.md#weighting-factors; We 0.0629 and Wj 1.0185 from
+    // the formula). Within 1 % at 200 Hz, 500 Hz and 1 kHz (10 s warm-up, then 60 s).
     let f = 100.0 / (2.0 * std::f64::consts::PI);
     let options = EvaluationOptions {
         warm_up_s: 10.0,
@@ -227,7 +227,8 @@ fn reference_sine_through_the_digital_filter() {
             );
         }
     }
-    // Wf: 2.5 rad/s, factor 0.3888 (ISO 8041-1 Table 1 via standards.md §1.3), at 20 Hz.
+    // Wf: 2.5 rad/s, factor 0.3888 (ISO 8041-1 Table 1, docs/standards.md#weighting-factors),
+    // at 20 Hz.
     let f = 2.5 / (2.0 * std::f64::consts::PI);
     let signal = common::sine(std::f64::consts::SQRT_2, f, 20.0, 900.0);
     let options = EvaluationOptions {

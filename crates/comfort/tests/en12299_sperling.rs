@@ -1,5 +1,5 @@
 //! EN 12299 mean comfort and Sperling Wz against their published formulas
-//! (shared/reference/standards.md §2.2, §2.5 and §7 item 5).
+//! (docs/standards.md#en12299-mean-comfort and #sperling).
 
 mod common;
 
@@ -21,7 +21,8 @@ fn mean_comfort_formulas() {
     // a_X = a_Y = a_Z = 0.1 → 3√(0.16 + 0.04 + 0.01) + 0.5 = 1.875.
     assert!((mean_comfort_standard(0.1, 0.1, 0.1) - 1.0392).abs() < 1e-4);
     assert!((mean_comfort_standing(0.1, 0.1, 0.1, 0.1) - 1.8748).abs() < 1e-4);
-    // EN 12299:2009 scale (standards.md §2.2): < 1.5 very comfortable … ≥ 4.5 very uncomfortable.
+    // EN 12299:2009 scale (docs/standards.md#en12299-mean-comfort): < 1.5 very comfortable …
+    // ≥ 4.5 very uncomfortable.
     assert_eq!(
         MeanComfortClass::of(1.039),
         MeanComfortClass::VeryComfortable

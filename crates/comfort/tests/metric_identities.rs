@@ -1,5 +1,5 @@
 //! Evaluation quantities on synthetic signals with closed-form values
-//! (shared/reference/standards.md §1.5 and §7 item 4; ISO 2631-1:1997 clauses 6 and 8,
+//! (docs/standards.md#evaluation-quantities; ISO 2631-1:1997 clauses 6 and 8,
 //! Annex C).
 
 mod common;
@@ -116,7 +116,7 @@ fn weighted_sine_quantities_follow_the_weighting_factor() {
 
 #[test]
 fn single_half_sine_shock_exceeds_the_crest_and_vdv_limits() {
-    // standards.md §7 item 4: one half-sine shock in a quiet record → CF > 9 and
+    // docs/standards.md#evaluation-quantities: one half-sine shock in a quiet record → CF > 9 and
     // VDV/(a_w T^¼) > 1.75 (ISO 2631-1 6.3.3: additional methods needed). 0.1 s, 5 Hz half-sine
     // of 3 m/s² in 60 s, weighted with Wk at 500 Hz.
     let fs = 500.0;

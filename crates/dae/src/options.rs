@@ -129,7 +129,8 @@ pub struct SolverOptions {
     pub linear_solver: LinearSolverKind,
     /// Keep dF/dy and dF/dy' of the last model Jacobian apart, so that a matrix refresh
     /// caused only by a change of c_j (new step size or order) re-combines
-    /// J = F_y + c_j F_y' and refactorises without evaluating the model (numerics.md §1.6).
+    /// J = F_y + c_j F_y' and refactorises without evaluating the model
+    /// (docs/numerics.md#jacobian-reuse).
     /// The model Jacobian is re-evaluated after a Newton failure with a re-combined matrix,
     /// after a restart, and when it is `max_jacobian_age` steps old. `false` = IDA (every
     /// refresh evaluates the model, FD with the combined perturbation).

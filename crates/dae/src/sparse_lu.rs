@@ -1,6 +1,7 @@
 //! Sparse LU of the Newton matrix on faer: the symbolic analysis (COLAMD ordering, elimination
 //! structure) is done once per pattern in [`SparseLu::new`]; each refresh is a numeric
-//! refactorisation into reused storage and one reused scratch buffer (numerics.md §1.3).
+//! refactorisation into reused storage and one reused scratch buffer
+//! (docs/numerics.md#sparse-lu).
 //!
 //! Up to [`SIMPLICIAL_MAX_DIM`] unknowns the factorisation is faer's simplicial
 //! (left-looking, partial pivoting) LU, whose factors are copied into [`TriangularFactors`]

@@ -105,7 +105,8 @@ fn stop_time_and_dense_output() {
 }
 
 /// Index-1 pneumatic spring with a valve: consistent initialisation computes the algebraic
-/// flow, and the bumpstop contact is located against the exact time of numerics.md §3.2.
+/// flow, and the bumpstop contact is located against the exact time of
+/// docs/numerics.md#pneumatic-spring-benchmark.
 #[test]
 fn pneumatic_spring_contact_time() {
     use pneumetro_dae::problems::PneumaticSpring;

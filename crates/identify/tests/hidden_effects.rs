@@ -1,5 +1,5 @@
-//! Hidden-effect tests (issue "How it is checked"; identification reference §3.10): datasets
-//! from the generator (`synth`, its own discretisation: Dormand–Prince steps of ≤ 1 ms and
+//! Hidden-effect tests (issue "How it is checked"; docs/identification.md#hidden-effect-tests):
+//! datasets from the generator (`synth`, its own discretisation: Dormand–Prince steps of ≤ 1 ms and
 //! five times the pipe cells, against the fitted model's RK4) with one hidden mechanism or
 //! none, identified with the workflow as shipped; the truth is only compared with the
 //! diagnosis afterwards.

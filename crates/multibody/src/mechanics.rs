@@ -1,4 +1,4 @@
-//! The mechanical rows of the DAE in the GGL stabilised index-2 form (numerics §4.2):
+//! The mechanical rows of the DAE in the GGL stabilised index-2 form (docs/numerics.md#ggl):
 //!
 //!   r_q  = q' − v + Gᵀμ
 //!   r_v  = M(q) v' + c(q, v, t) − Q(q, v, t, inputs, λ) − Gᵀλ     (thesis Eq. 1.1)

@@ -1,6 +1,6 @@
 //! Bumpstop laws: the smooth law is C¹ and equals k·p beyond its transition (offset by w/2);
-//! the switched law follows its modes through the events (numerics §4.5: a smooth law within
-//! each mode, switched at located roots).
+//! the switched law follows its modes through the events (docs/numerics.md#discontinuities: a
+//! smooth law within each mode, switched at located roots).
 
 use pneumetro_multibody::forces::{Bumpstop, BumpstopLaw, ForceContext, ForceElement, PointPair};
 use pneumetro_multibody::spatial::{Pose, Vec3};

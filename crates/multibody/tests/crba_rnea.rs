@@ -1,4 +1,4 @@
-//! Cross-checks between the two dynamics code paths (Pinocchio's habit, design-anchors §1):
+//! Cross-checks between the two dynamics code paths (a habit of Pinocchio's unit tests):
 //! column i of the CRBA mass matrix equals RNEA(q, v, e_i) − RNEA(q, v, 0), since the RNEA is
 //! affine in the accelerations; M is symmetric positive definite.
 

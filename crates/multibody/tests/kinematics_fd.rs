@@ -1,5 +1,5 @@
-//! Finite-difference checks of every analytic derivative of the engine (design-anchors §1,
-//! Pinocchio's rnea-derivatives habit): body and point velocities and accelerations against
+//! Finite-difference checks of every analytic derivative of the engine (a habit of
+//! Pinocchio's `rnea-derivatives` tests): body and point velocities and accelerations against
 //! differences of positions along a trajectory (this covers the joint subspaces S, the bias
 //! terms c_J and the track-frame twist ξ(s), ξ'(s)); the constraint Jacobian against
 //! differences of h; probe rates against differences of probe values; generalised forces of

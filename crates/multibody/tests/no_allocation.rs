@@ -1,5 +1,5 @@
-//! The residual does not allocate after the workspace is created (design-anchors §8.7): a
-//! counting global allocator around 100 residual evaluations of a model with every element.
+//! The residual does not allocate after the workspace is created (docs/numerics.md#no-allocation):
+//! a counting global allocator around 100 residual evaluations of a model with every element.
 
 mod common;
 

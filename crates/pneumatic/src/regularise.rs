@@ -1,5 +1,5 @@
 //! Smooth replacements for the kinks of flow laws (√Δp at zero flow, upwind switches),
-//! each with its derivative, after `Modelica.Fluid.Utilities` (design-anchors §6).
+//! each with its derivative, after `Modelica.Fluid.Utilities` (`regRoot` and its kin).
 
 /// Whether `x` is a number greater than zero (false for NaN).
 pub fn is_positive(x: f64) -> bool {

@@ -1,6 +1,6 @@
 //! Valves in time: a levelling valve with a ±3 mm dead band (Fig. 2.22a, §4.1.3) and a safety
-//! valve, driven by a lever history, switched by located events (numerics.md §4.5) or by the
-//! smooth characteristic; air accounting closes.
+//! valve, driven by a lever history, switched by located events (docs/numerics.md#discontinuities)
+//! or by the smooth characteristic; air accounting closes.
 
 mod common;
 

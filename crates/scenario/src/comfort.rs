@@ -40,7 +40,7 @@ const WARM_UP: ParameterSpec = ParameterSpec::number(
 /// spectrum; the default track uses ORE B176 low).
 const SPECTRUM: ParameterSpec = ParameterSpec::choice(
     "spectrum",
-    "track irregularity spectrum replacing the track file's: ORE B176 low or high level, FRA class 1 (worst) to 6 (best) (../shared/reference/standards.md §3.1–3.2)",
+    "track irregularity spectrum replacing the track file's: ORE B176 low or high level, FRA class 1 (worst) to 6 (best) (docs/standards.md#ore-b176, #fra)",
     &[
         "ore_b176_low",
         "ore_b176_high",

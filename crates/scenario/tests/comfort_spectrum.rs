@@ -1,8 +1,8 @@
 //! The comfort scenario's `spectrum` parameter replaces the track file's irregularity spectrum
 //! (the thesis, §4.2.4, does not state its spectrum; the default track uses ORE B176 low).
 //! Short runs (1 s evaluated after 5 s) keep the test quick: ORE B176 high has 2.68 times the
-//! PSD of the low level (standards.md §3.1: A_v 1.080e-6 against 4.032e-7 m²·rad/m, the same
-//! knees), so with the same seed every amplitude is 1.64 times larger and the weighted floor
+//! PSD of the low level (docs/standards.md#ore-b176: A_v 1.080e-6 against 4.032e-7 m²·rad/m, the
+//! same knees), so with the same seed every amplitude is 1.64 times larger and the weighted floor
 //! acceleration grows with it.
 
 mod common;

@@ -1,8 +1,8 @@
 //! The irregularities of the comfort track (`tracks/thesis_comfort_ore_low.toml`, thesis
 //! §4.2.4) against the analytic ORE B176 low-level spectra, written out here from their
-//! constants (`../shared/reference/standards.md` §3.1: A_v = 4.032e-7 m²·rad/m,
+//! constants (docs/standards.md#ore-b176: A_v = 4.032e-7 m²·rad/m,
 //! Ω_c = 0.8246, Ω_r = 0.0206, Ω_s = 0.4380 rad/m, b = 0.75 m; Ω = 2π/λ in rad/m, S one-sided
-//! in m²/(rad/m), so that the variance is ∫ S dΩ over the band, §3.4).
+//! in m²/(rad/m), so that the variance is ∫ S dΩ over the band).
 //!
 //! What the car sees is checked, not only the synthesis: the variance over the file's
 //! wavelength band (1–120 m) of the realised profile and cross level, their Welch PSDs, and
@@ -74,7 +74,7 @@ fn analytic_integrals_agree() {
     let q = integral(s_vertical, a, b);
     let c = vertical_variance(a, b);
     assert!((q / c - 1.0).abs() < 1e-6, "{q} vs {c}");
-    // standards.md §3.1, λ 3–150 m: σ_v 2.86 mm, σ_θ 1.22 mrad (independent computation)
+    // docs/standards.md#ore-b176, λ 3–150 m: σ_v 2.86 mm, σ_θ 1.22 mrad (independent computation)
     let sv = vertical_variance(TAU / 150.0, TAU / 3.0).sqrt();
     assert!((sv / 2.86e-3 - 1.0).abs() < 0.005, "σ_v {sv}");
     let st = integral(s_cross_level, TAU / 150.0, TAU / 3.0).sqrt() / (2.0 * HALF_BASE_M);
@@ -133,7 +133,8 @@ fn comfort_track_reproduces_the_ore_b176_low_spectra() {
             var_ref.sqrt()
         );
         // Welch PSD (Hann, 4096 samples = 205 m) in bands where 2100 m hold many periods,
-        // against the mean of the formula over the same bins (standards.md §7 item 6)
+        // against the mean of the formula over the same bins
+        // (docs/standards.md#irregularity-synthesis item 4)
         let w = welch_psd(x, ds, 4096);
         for (lo, hi) in [(0.4, 0.8), (0.8, 1.6), (1.6, 3.2), (3.2, 6.0)] {
             let (mut s_ref, mut n) = (0.0, 0);
@@ -179,7 +180,8 @@ fn rails_carry_the_profile_and_half_the_cross_level_each() {
         assert_eq!((r.left.lateral_m, r.right.lateral_m), (0.0, 0.0));
         diff.push(r.left.vertical_m - r.right.vertical_m);
     }
-    // the height difference over 2b = 1.5 m is of the order of the notes' 1.8 mm σ (λ 3–150 m)
+    // the height difference over 2b = 1.5 m is of the order of the 1.8 mm σ (λ 3–150 m) of
+    // docs/standards.md#ore-b176
     let sigma = variance(&diff).sqrt();
     assert!(
         sigma > 0.8e-3 && sigma < 3.0e-3,

@@ -1,4 +1,5 @@
-//! Irregularity synthesis against the spectra of `../shared/reference/standards.md` §3.
+//! Irregularity synthesis against the spectra of docs/standards.md (#ore-b176, #fra,
+//! #irregularity-synthesis).
 
 use pneumetro_track::irregularity::{
     Component, ComponentSet, Irregularity, IrregularityParams, Spectrum, SplitMix64, welch_psd,
@@ -34,8 +35,8 @@ fn synthesis_sigma(spec: Spectrum, c: Component, lmin: f64, lmax: f64) -> f64 {
 
 #[test]
 fn standard_deviations_match_the_notes() {
-    // standards.md §3.1 (ORE B176, "computed r.m.s., λ = 3…150 m; D1 = 3…25 m") and §3.2
-    // (FRA, computed σ_v), and §7 item 6 (FRA 6 vertical D1 1.43 mm).
+    // docs/standards.md#ore-b176 (standard deviations computed from the formulas, λ 3–150 m
+    // and D1 = 3–25 m) and #fra (computed σ_v; class 6 vertical D1 1.43 mm).
     let ore_low = Spectrum::OreB176Low;
     let ore_high = Spectrum::OreB176High;
     let cases: [(Spectrum, Component, f64, f64); 12] = [
@@ -56,7 +57,7 @@ fn standard_deviations_match_the_notes() {
         let got = synthesis_sigma(spec, c, 3.0, lmax);
         assert!(
             (got / sigma - 1.0).abs() < 0.01,
-            "{spec:?} {c:?} 3–{lmax} m: σ = {got:.5e}, notes {sigma:.3e}"
+            "{spec:?} {c:?} 3–{lmax} m: σ = {got:.5e}, expected {sigma:.3e}"
         );
     }
     // cross-level angle σ 1.22e-3 rad (low) / 1.99e-3 rad (high): the height difference over
@@ -65,7 +66,7 @@ fn standard_deviations_match_the_notes() {
         let got = synthesis_sigma(spec, Component::CrossLevel, 3.0, 150.0) / 1.5;
         assert!(
             (got / theta - 1.0).abs() < 0.01,
-            "{spec:?}: θ σ = {got:.4e}, notes {theta:.3e}"
+            "{spec:?}: θ σ = {got:.4e}, expected {theta:.3e}"
         );
     }
 }
@@ -80,12 +81,12 @@ fn generated_profile_has_the_spectrum_and_the_sigma() {
     p.sample_step_m = Some(0.5);
     let irr = Irregularity::generate(&p, length).unwrap();
     let z = irr.samples(Component::Vertical).unwrap();
-    // sample standard deviation against the notes' 2.86 mm (standards.md §3.1)
+    // sample standard deviation against the 2.86 mm of docs/standards.md#ore-b176
     let mean = z.iter().sum::<f64>() / z.len() as f64;
     let sigma = (z.iter().map(|v| (v - mean).powi(2)).sum::<f64>() / z.len() as f64).sqrt();
     assert!((sigma / 2.86e-3 - 1.0).abs() < 0.03, "σ = {sigma:.4e}");
     // Welch PSD (Hann, 2048-sample segments = 1024 m) in octave bands across the band, against
-    // S(Ω) averaged over the same bins (standards.md §3.4 step 4 and §7 item 6: ±10 %)
+    // S(Ω) averaged over the same bins (docs/standards.md#irregularity-synthesis item 4: ±10 %)
     let w = welch_psd(z, irr.step_m(), 2048);
     for (lo, hi) in [
         (0.05, 0.1),

@@ -231,7 +231,7 @@ fn the_three_point_bogie_with_two_valves_doubles_the_pressure_difference_below_t
     // the empty car of the curve runs (Table 4.1) the 2.25 bar differential valve (Table 4.2)
     // stays closed. A car sized to the air of Table 4.3 (about +70 kPa in each outer bellows
     // of the four-point car; bellows at ±0.8 m and the centre of mass 2.6 m above rail, see
-    // README "Curve air against Table 4.3") reaches 245 kPa on this bogie and opens it empty.
+    // docs/validation.md#curve-air) reaches 245 kPa on this bogie and opens it empty.
     let h = 1e4; // the largest air use of Table 4.3
     let (four_point, _) = rear_bogie_pressure_difference("metro_reference.toml", h);
     let (three_point, flow) = rear_bogie_pressure_difference("metro_three_point_front.toml", h);
@@ -284,7 +284,7 @@ fn without_valves_only_the_three_point_car_reaches_the_bumpstop_clearance() {
     // account. Otherwise, the roll angle would have been more limited": the three-point car's
     // strokes reach the ±20 mm bumpstop clearance (§4.1.2), the four-point car's, of which
     // nothing of the kind is said, stay inside it. (A car sized to the air of Table 4.3 goes
-    // beyond 20 mm on the four-point circuit, see README "Curve air against Table 4.3".)
+    // beyond 20 mm on the four-point circuit, see docs/validation.md#curve-air.)
     let h = 1e4; // near-isothermal: the softest volume stiffness, the largest strokes
     let (z4, roll4) = largest_stroke_without_valves("metro_reference.toml", h);
     let (z3, roll3) = largest_stroke_without_valves("metro_three_point_front.toml", h);

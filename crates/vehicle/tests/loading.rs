@@ -64,7 +64,7 @@ fn valves_relevel_after_the_ingress_and_air_use_grows_with_heat_transfer() {
         );
         // the bumpstops (±20 mm) are approached ("in all cases", §4.3.2) but, with the assumed
         // 8.4 t ingress load, not reached; the thesis has them reached for h_eq = 10^4 W/K, which
-        // a load near 10 t reproduces (README "Curve air against Table 4.3", loading paragraph)
+        // a load near 10 t reproduces (docs/validation.md#loading-air)
         assert!(r.bellows_displacement_min_m > -0.020 && r.bellows_displacement_min_m < -0.010);
         assert_eq!(r.bumpstop_force_max_n, 0.0);
         injected.push(r.air_injected_kg);

@@ -1,5 +1,5 @@
 //! The assembled vehicle residual (mechanics + pneumatic circuit) and its root functions do not
-//! allocate (design-anchors §8.7): allocations of the calling thread counted around 100
+//! allocate (docs/numerics.md#no-allocation): allocations of the calling thread counted around 100
 //! evaluations (the test harness's own threads do not count).
 
 use pneumetro_dae::Dae;

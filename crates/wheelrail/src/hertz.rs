@@ -1,5 +1,5 @@
 //! Hertz contact ellipse from the relative curvatures and the normal load
-//! (wheel-rail.md §3c; closed form of CONTACT `m_hertz.f90::hzcalc3d`).
+//! (docs/wheel-rail.md#hertz; closed form of CONTACT `m_hertz.f90::hzcalc3d`).
 //!
 //! The gap between the bodies near the contact point is h = A x² + B y² with x the rolling
 //! and y the lateral direction. The semi-axis ratio g = minor/major (≤ 1) follows from

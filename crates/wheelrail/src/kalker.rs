@@ -1,5 +1,5 @@
 //! Kalker's linear-theory creep coefficients C11, C22, C23 (= −C32) and C33 as functions of
-//! the semi-axis ratio and Poisson's ratio (wheel-rail.md §3a).
+//! the semi-axis ratio and Poisson's ratio (docs/wheel-rail.md#kalker-coefficients).
 //!
 //! Table values for ν = 0, 0.25, 0.5: Kalker's Table E.3 as transcribed in CONTACT
 //! `src/m_hertz.f90::linrol` (C11, C22, C23) and OpenVSD `WRcontForce.cpp` (C33). Interpolation

@@ -7,7 +7,8 @@ use pneumetro_wheelrail::{WheelsetGeometry, WheelsetGeometrySpec};
 use std::sync::OnceLock;
 
 /// S1002/60E1 1:40, gauge 1435 mm, back-to-back 1360 mm, r0 = 460 mm: the Manchester contact
-/// benchmark wheelset (wheel-rail.md §1.6), built once for all tests.
+/// benchmark wheelset (docs/wheel-rail.md#manchester-contact-benchmark), built once for all
+/// tests.
 fn benchmark() -> &'static WheelsetGeometry {
     static G: OnceLock<WheelsetGeometry> = OnceLock::new();
     G.get_or_init(|| WheelsetGeometry::build(&WheelsetGeometrySpec::s1002_60e1(0.46)).unwrap())

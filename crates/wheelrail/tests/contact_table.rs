@@ -8,7 +8,8 @@
 //! What limits the table: a roll step of 0.5 mrad moves the wheel point over the rail by
 //! r₀ Δφ ≈ 0.2 mm, and where wheel and rail are nearly conformal the contact point runs over
 //! the profiles many times faster than the wheelset moves (S1002/60E1 has such places on the
-//! tread near ±1, ±2.5 and ±4.5 mm and at the flange root, wheel-rail.md §1.6), so inside those
+//! tread near ±1, ±2.5 and ±4.5 mm and at the flange root,
+//! docs/wheel-rail.md#manchester-contact-benchmark), so inside those
 //! cells the table blends two contact points. Tolerances (measured values in the comments):
 //! on the tread (contact angle below 0.1 rad) the gap within 5 µm (3.5 µm), the rolling radius
 //! within 0.05 mm (0.04 mm), the contact angle within 5 mrad (3.3 mrad), and nine cells in ten

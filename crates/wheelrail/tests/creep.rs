@@ -1,4 +1,4 @@
-//! Creep force laws: linear limit, saturation, symmetry (wheel-rail.md §3a, §3b).
+//! Creep force laws: linear limit, saturation, symmetry (docs/wheel-rail.md#creep-laws).
 
 use pneumetro_wheelrail::{
     CreepInput, CreepLaw, Fastsim, KalkerCoefficients, Material, TractionBound,
@@ -37,9 +37,10 @@ fn laws() -> Vec<CreepLaw> {
 #[test]
 fn small_creep_equals_linear_theory() {
     // FASTSIM with the three flexibilities of CONTACT simpflex reproduces Kalker's linear
-    // theory at small creepage (wheel-rail.md §3b); the issue asks 2 %. Polach and SHE reduce
-    // to the linear law by construction (ε → 0, u → 0); Polach only for pure creepages, since
-    // its combined-creep coefficient c_jj = |(C11 ξ/s, C22 η/s)| blends C11 and C22 by design.
+    // theory at small creepage (docs/wheel-rail.md#creep-laws); the issue asks 2 %. Polach and SHE
+    // reduce to the linear law by construction (ε → 0, u → 0); Polach only for pure creepages,
+    // since its combined-creep coefficient c_jj = |(C11 ξ/s, C22 η/s)| blends C11 and C22 by
+    // design.
     for law in laws() {
         let cases: &[(f64, f64, f64)] = if matches!(law, CreepLaw::Polach) {
             &[(1e-6, 0.0, 0.0), (0.0, 1e-6, 0.0), (0.0, 0.0, 1e-5)]

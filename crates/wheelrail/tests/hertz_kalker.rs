@@ -1,4 +1,5 @@
-//! Hertz ellipse and Kalker coefficients against the tables of wheel-rail.md §3a and §3c.
+//! Hertz ellipse and Kalker coefficients against the tables of docs/wheel-rail.md
+//! (#kalker-coefficients, #hertz).
 
 use pneumetro_wheelrail::hertz::{HertzShape, curvature_ratio, elliptic_k_e};
 use pneumetro_wheelrail::{KalkerCoefficients, Material};
@@ -15,7 +16,7 @@ fn elliptic_integrals() {
 
 #[test]
 fn hertz_m_n_match_the_table_of_the_notes() {
-    // wheel-rail.md §3c table [D] (exact Johnson relations): θ with cos θ = |B−A|/(A+B);
+    // docs/wheel-rail.md#hertz table (exact Johnson relations): θ with cos θ = |B−A|/(A+B);
     // a = m Q', b = n Q', Q'³ = 3N(1−ν²)/(2E(A+B)) = 3N/(4E*(A+B)).
     let table = [
         (1.0, 36.93, 0.1313),
@@ -64,11 +65,12 @@ fn hertz_sphere_on_plane_and_wheel_on_rail_reference() {
     let (a, b) = s.semi_axes(n);
     assert!((a / a_ref - 1.0).abs() < 1e-9 && (b / a_ref - 1.0).abs() < 1e-9);
     assert!((s.approach(n) / (a_ref * a_ref / r) - 1.0).abs() < 1e-9);
-    // round trip N ↔ δ (CONTACT hzcalc3d inverse, wheel-rail.md §5 item 1)
+    // round trip N ↔ δ (CONTACT hzcalc3d inverse, docs/wheel-rail.md#hertz)
     assert!((s.load(s.approach(n)) / n - 1.0).abs() < 1e-12);
     // a cylindrical wheel r0 = 0.46 m on a R300 crown: A = 1/(2·0.46), B = 1/(2·0.3),
-    // B/A = 1.533, cos θ = 0.211, θ = 77.8°: between the 70° and 80° rows of the notes'
-    // table, b/a between 0.6225 and 0.7915 with the major axis along the rolling direction
+    // B/A = 1.533, cos θ = 0.211, θ = 77.8°: between the 70° and 80° rows of the table of
+    // docs/wheel-rail.md#hertz, b/a between 0.6225 and 0.7915 with the major axis along the
+    // rolling direction
     let w = HertzShape::new(0.5 / 0.46, 0.5 / 0.3, m.e_star_pa());
     assert!(
         w.ab_ratio > 1.0 / 0.7915 && w.ab_ratio < 1.0 / 0.6225,
@@ -79,7 +81,8 @@ fn hertz_sphere_on_plane_and_wheel_on_rail_reference() {
 
 #[test]
 fn kalker_table_values_at_nu_025() {
-    // Kalker's Table E.3 via CONTACT linrol (wheel-rail.md §3a): nodes reproduced exactly
+    // Kalker's Table E.3 via CONTACT linrol (docs/wheel-rail.md#kalker-coefficients): nodes
+    // reproduced exactly
     let cases = [
         // (a/b, C11, C22, C23, C33)
         (0.1, 3.31, 2.52, 0.473, 8.28),
@@ -113,7 +116,8 @@ fn kalker_table_values_at_nu_025() {
 
 #[test]
 fn kalker_values_at_nu_030_match_the_notes() {
-    // wheel-rail.md §3a ν = 0.30 columns [D] (CONTACT's quadratic rule in 1/C), as printed
+    // docs/wheel-rail.md#kalker-coefficients, ν = 0.30 values (CONTACT's quadratic rule in
+    // 1/C), as printed
     let cases: [(f64, [&str; 4]); 9] = [
         (0.1, ["3.535", "2.522", "0.512", "8.79"]),
         (0.2, ["3.585", "2.637", "0.635", "4.49"]),

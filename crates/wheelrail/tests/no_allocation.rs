@@ -1,5 +1,5 @@
-//! The contact does not allocate in the residual (design-anchors §8.7): a counting global
-//! allocator around 100 residual evaluations of a wheelset on irregular track with FASTSIM.
+//! The contact does not allocate in the residual (docs/numerics.md#no-allocation): a counting
+//! global allocator around 100 residual evaluations of a wheelset on irregular track with FASTSIM.
 
 use pneumetro_dae::Dae;
 use pneumetro_multibody::model::BodySpec;

@@ -6,7 +6,8 @@ use pneumetro_wheelrail::profile::{
 
 #[test]
 fn s1002_flange_height_is_28_mm_and_sections_join() {
-    // wheel-rail.md §3d: F(0) = 0, flange tip F(−55) = 28.0 mm, joins continuous to 1e-4 mm
+    // docs/wheel-rail.md#profiles: F(0) = 0, flange tip F(−55) = 28.0 mm, joins continuous
+    // to 1e-4 mm
     assert_eq!(s1002_offset_mm(0.0).0, 0.0);
     assert!((s1002_offset_mm(-55.0).0 - 28.0).abs() < 1e-9);
     let w = s1002(0.46);
@@ -67,7 +68,7 @@ fn s1002_matches_the_manchester_benchmark_wheel_file() {
 
 #[test]
 fn rail_60e1_head_width_and_inclined_benchmark_rail() {
-    // wheel-rail.md §3d: head width 71.97 mm at 14 mm below the crown
+    // docs/wheel-rail.md#profiles: head width 71.97 mm at 14 mm below the crown
     let r = rail_60e1();
     let h = r.head();
     let (mut a, mut b) = (0.0, 0.037);

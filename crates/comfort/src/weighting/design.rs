@@ -3,7 +3,7 @@
 //! Poles: matched z-transform, z = exp(p T), which puts every digital pole where the analog
 //! impulse response has it, whatever the ratio of the pole frequency to the sample rate (the
 //! bilinear transform instead compresses the 100 Hz band-limiting low-pass towards Nyquist:
-//! −88 % at 80 Hz for fs = 200 Hz, standards.md §1.3 pitfall 4).
+//! −88 % at 80 Hz for fs = 200 Hz, docs/standards.md#weighting-factors).
 //!
 //! Zeros: analog zeros at p = 0 (the band-limiting high-pass) map to z = 1 exactly, with the
 //! gain matched at Nyquist. Every other numerator is fitted to the analog magnitude. The squared

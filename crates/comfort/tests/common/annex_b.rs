@@ -2,8 +2,8 @@
 //! figures) and phases (degrees, on the branch the tables print: near +180° at the first row)
 //! at the exact one-third-octave band centres f = 10^(n/10) Hz, as (n, factor, phase).
 //! Transcription: jmrplens/phonometry `tests/reference_data/vibration.py`
-//! (`ISO8041_1_ANNEX_B_FACTORS`, `ISO8041_1_ANNEX_B_PHASES_DEG`), cited in
-//! shared/reference/standards.md §1.3.
+//! (`ISO8041_1_ANNEX_B_FACTORS`, `ISO8041_1_ANNEX_B_PHASES_DEG`); see
+//! docs/standards.md#weighting-factors.
 
 #![allow(dead_code)]
 

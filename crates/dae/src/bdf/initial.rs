@@ -2,7 +2,7 @@
 //! a damped Newton iteration on F(t0, y, y') = 0 for the unknowns the mode selects, with the
 //! exact matrix of those unknowns (dF/dy_j or dF/dy'_j column by column) and a backtracking
 //! line search on ‖J⁻¹F‖. Index-1 only: with index-2 multipliers the algebraic block is
-//! singular and the model must supply consistent values itself (numerics.md §4.2).
+//! singular and the model must supply consistent values itself (docs/numerics.md#ggl).
 
 use super::{Bdf, UROUND};
 use crate::jacobian::IcColumn;

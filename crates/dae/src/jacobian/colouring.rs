@@ -1,7 +1,7 @@
 //! Curtis–Powell–Reid column grouping (Curtis, Powell & Reid 1974; Coleman & Moré 1983):
 //! columns that share no row are perturbed together, so a finite-difference Jacobian costs one
-//! residual evaluation per colour (numerics.md §5). The groups are a vertex colouring of the
-//! column-intersection graph (columns adjacent when they share a row); the densest row is a
+//! residual evaluation per colour (docs/numerics.md#fd-jacobian). The groups are a vertex colouring
+//! of the column-intersection graph (columns adjacent when they share a row); the densest row is a
 //! clique of that graph, so its length is a lower bound on the number of colours.
 //!
 //! Four colourings are computed and the one with the fewest colours is kept (the first of the

@@ -1,5 +1,5 @@
 //! Planar pendulum (point mass m = 1 kg on a massless rod L = 1 m, g = 9.81 m/s²) in Cartesian
-//! coordinates, Gear–Gupta–Leimkuhler stabilised index-2 form (numerics.md §4.2):
+//! coordinates, Gear–Gupta–Leimkuhler stabilised index-2 form (docs/numerics.md#ggl):
 //! x' = u − 2xμ, y' = v − 2yμ, u' = −2xλ, v' = −g − 2yλ, 0 = x² + y² − 1, 0 = xu + yv.
 
 use crate::{Dae, EvalError, Pattern, PatternBuilder, VarKind};

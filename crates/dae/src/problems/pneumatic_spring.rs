@@ -1,8 +1,8 @@
-//! A mass on a pneumatic spring fed through a valve, as an index-1 DAE (numerics.md §3.2):
+//! A mass on a pneumatic spring fed through a valve, as an index-1 DAE
+//! (docs/numerics.md#pneumatic-spring-benchmark):
 //! x' = v, m v' = A (p − p0) − k x − c v, p' = β (w − A v), 0 = w − k_v (p_s − p), with a
 //! bumpstop contact event at x = 0.15 m. The reduced system is linear, so the contact time
-//! is known exactly: t* = 0.083092986650945 s (augmented matrix exponential + Brent's method,
-//! numerics.md §3.2).
+//! is known exactly: t* = 0.083092986650945 s (augmented matrix exponential + Brent's method).
 
 use crate::{Dae, EvalError, Pattern, PatternBuilder, VarKind};
 
@@ -36,7 +36,7 @@ impl Default for PneumaticSpring {
 }
 
 impl PneumaticSpring {
-    /// Exact bumpstop contact time (s), numerics.md §3.2.
+    /// Exact bumpstop contact time (s), docs/numerics.md#pneumatic-spring-benchmark.
     pub const CONTACT_TIME: f64 = 0.083092986650945;
     /// Contact height (m).
     pub const CONTACT_X: f64 = 0.15;

@@ -3,7 +3,7 @@
 
 use std::path::PathBuf;
 
-/// A dataset that cannot be read or does not follow `measured-data.md`.
+/// A dataset that cannot be read or does not follow docs/measured-data.md.
 #[derive(Debug, thiserror::Error)]
 pub enum DatasetError {
     /// A file could not be opened or read.

@@ -1,4 +1,4 @@
-//! `dataset.toml`: the manifest of a measured-data set (`shared/formats/measured-data.md`),
+//! `dataset.toml`: the manifest of a measured-data set (docs/measured-data.md#manifest),
 //! read into raw serde structures and then validated into typed ones.
 
 use super::DatasetError;

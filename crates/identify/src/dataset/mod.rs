@@ -1,5 +1,5 @@
 //! Reading and validating a measured-data set: a folder with `dataset.toml` and one CSV per
-//! test (`shared/formats/measured-data.md`).
+//! test (docs/measured-data.md).
 
 mod error;
 mod manifest;

@@ -1,4 +1,4 @@
-//! One recorded test: the CSV of `measured-data.md`, read into channel vectors.
+//! One recorded test: the CSV of docs/measured-data.md#csv, read into channel vectors.
 
 use super::DatasetError;
 use std::path::Path;

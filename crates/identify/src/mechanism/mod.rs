@@ -1,4 +1,4 @@
-//! The library of candidate mechanisms (identification reference §3.9): each a named
+//! The library of candidate mechanisms (docs/identification.md#mechanisms): each a named
 //! extension of the baseline rig model with parameters, bounds, a null value at which it
 //! reduces to the baseline, an explanation sentence, the data it touches, the test that
 //! separates it from its confusable neighbours, and whether it changes the gas dynamics.

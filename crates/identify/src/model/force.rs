@@ -6,7 +6,7 @@
 
 use super::parameters::RigParameters;
 
-/// Berg's smooth friction element (Berg 1998; identification reference §1.2), driven by the
+/// Berg's smooth friction element (Berg 1998; docs/identification.md#berg-friction), driven by the
 /// crushing x. Rate-independent; one reversal memory (x_s, F_s).
 #[derive(Clone, Copy, Debug)]
 pub struct BergFriction {
@@ -226,7 +226,7 @@ mod tests {
     use super::*;
 
     /// Large-amplitude Berg loop: the force approaches ±F_fmax and the loop energy tends to
-    /// 4 F_fmax X (Coulomb limit, identification reference §1.2).
+    /// 4 F_fmax X (Coulomb limit, docs/identification.md#berg-friction).
     #[test]
     fn berg_loop_energy_tends_to_coulomb() {
         let (fmax, x2, amp) = (200.0, 2e-5, 0.01);

@@ -1,7 +1,7 @@
 //! Fixed-step explicit Runge–Kutta integration with a Butcher tableau. The fitted model uses
 //! the classical fourth-order method; the data generator uses the Dormand–Prince fifth-order
 //! stages with a smaller step, so that tests never fit data made by the identical discrete
-//! model (the "inverse crime", identification reference §3.10).
+//! model (the "inverse crime", docs/identification.md#hidden-effect-tests).
 
 /// An explicit Runge–Kutta tableau.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]

@@ -1,4 +1,4 @@
-//! Least-squares harmonic fit over one period (§4.1 of the identification reference):
+//! Least-squares harmonic fit over one period (docs/identification.md#harmonic-fit):
 //! y(t) ≈ c₀ + Σ_k (a_k cos kωt + b_k sin kωt), k = 1…N_HARMONICS. A drift term is not
 //! fitted per period (over one period a ramp is nearly collinear with sin ωt and would inflate
 //! the variance of the fundamental about five-fold); slow drift is removed beforehand by

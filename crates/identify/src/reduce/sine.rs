@@ -1,8 +1,8 @@
-//! Reduction of a sine dwell (§3.8 step 1 of the identification reference, thesis §3.3.1):
+//! Reduction of a sine dwell (docs/identification.md#harmonic-fit, thesis §3.3.1):
 //! per steady period, harmonic fits of displacement, force and pressures; transfer ratios
 //! against *crushing* −X₁ (the thesis's z' = −z, Fig. 2.2): dynamic stiffness K* = −F₁/X₁,
 //! −P_b1/X₁, −P_t1/X₁; their mean and covariance over periods. With the sign conventions of
-//! `measured-data.md` (force positive in compression, displacement positive in extension) a
+//! docs/measured-data.md (force positive in compression, displacement positive in extension) a
 //! pure spring then has K* > 0 and a dissipative element a positive loss angle arg K*.
 
 use super::complex_stats::ComplexEstimate;
@@ -95,8 +95,9 @@ pub enum SineReduceError {
 }
 
 /// Reduces a sine record at `frequency_hz`. Periods are aligned with the excitation phase
-/// (t = 0 at the excitation start, `measured-data.md`); leading periods whose stiffness
-/// deviates from the steady ones by more than 4 standard deviations are dropped (at most half).
+/// (t = 0 at the excitation start, docs/measured-data.md#assumptions); leading periods whose
+/// stiffness deviates from the steady ones by more than 4 standard deviations are dropped (at most
+/// half).
 pub fn reduce_sine(
     ch: SineChannels<'_>,
     frequency_hz: f64,

@@ -1,5 +1,5 @@
 //! Information criteria and the multiplicity correction used in candidate acceptance
-//! (§3.2–3.3 of the identification reference).
+//! (docs/identification.md#criteria).
 
 /// BIC for a Gaussian likelihood with known (estimated beforehand) weights:
 /// BIC = J + k ln N, where J = Σ r² is −2 ln L up to a constant.

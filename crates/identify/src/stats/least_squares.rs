@@ -4,7 +4,7 @@
 //! standard errors, correlations and identifiability flags.
 //!
 //! Residuals are already weighted (r = W^{1/2}(model − data)), so J(θ) = Σ r² is the
-//! χ²-type objective of §3.8 step 2 of the identification reference.
+//! χ²-type objective of step 2 of docs/identification.md#workflow.
 
 use super::transform::Transform;
 use nalgebra::{DMatrix, DVector};

@@ -1,4 +1,4 @@
-//! The identification workflow (identification reference §3.8; issue steps 2–6): fit the
+//! The identification workflow (docs/identification.md#workflow; issue steps 2–6): fit the
 //! baseline, test its fit against a calibrated null, rank library mechanisms by how much of
 //! the residual their signature explains, refit the plausible ones with the extended model,
 //! accept by LR (bootstrap null, Holm) + BIC + held-out gain + a physical parameter away from

@@ -1,4 +1,4 @@
-//! The identification workflow (identification reference §3.8): objective, baseline fit,
+//! The identification workflow (docs/identification.md#workflow): objective, baseline fit,
 //! goodness of fit against a calibrated null, signature diagnosis, candidate refits, verdict.
 
 pub mod baseline;

@@ -1,6 +1,6 @@
 //! The null distribution of the fit statistics by parametric bootstrap with the estimated
-//! noise model (identification reference §3.3, §3.8 step 3), linearised at the fit: each
-//! replicate draws noise as the bench would (P periods per sine line, AR(1) sample noise per
+//! noise model (docs/identification.md#criteria and step 3 of #workflow), linearised at the fit:
+//! each replicate draws noise as the bench would (P periods per sine line, AR(1) sample noise per
 //! time-domain channel), re-estimates the noise level with the same estimators as the data
 //! (so the weights are as uncertain as the data's), and refits the linearised model. A
 //! parametric bootstrap through the full simulator would cost B full refits; the linearised

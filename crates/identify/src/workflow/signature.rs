@@ -1,4 +1,4 @@
-//! Human-readable features of the baseline residual (identification reference §3.8 step 4):
+//! Human-readable features of the baseline residual (step 4 of docs/identification.md#workflow):
 //! where it lives and what shape it has. They explain the ranking in the report; the
 //! ranking itself is the score statistic of each mechanism (how much of the residual its own
 //! signature — its Jacobian direction at the null — can remove).

@@ -1,7 +1,7 @@
-//! Every decision threshold of the workflow in one reviewed place (identification reference
-//! §3.10 "hygiene"), fixed before the evaluation seeds were run.
+//! Every decision threshold of the workflow in one reviewed place
+//! (docs/identification.md#criteria), fixed before the evaluation seeds were run.
 
-/// Goodness of fit fails when the bootstrap p-value of J(θ̂) is below this (§3.8 step 3:
+/// Goodness of fit fails when the bootstrap p-value of J(θ̂) is below this (workflow step 3:
 /// "J ≤ the 99th percentile → no significant discrepancy").
 pub const GOF_ALPHA: f64 = 0.01;
 /// Bootstrap replicates of the goodness-of-fit null.
@@ -13,7 +13,7 @@ pub const FAMILY_ALPHA: f64 = 0.05;
 /// Minimum BIC improvement of an accepted candidate (Kass–Raftery "very strong").
 pub const DELTA_BIC_MIN: f64 = 10.0;
 /// Maximum held-out error ratio J_heldout(extended)/J_heldout(baseline) of an accepted
-/// candidate (§3.8 step 5 condition 3).
+/// candidate (workflow step 5, docs/identification.md#workflow).
 pub const HELDOUT_RATIO_MAX: f64 = 0.8;
 /// Two accepted candidates whose BIC differ by less than this are tied (→ `ambiguous`).
 pub const TIE_DELTA_BIC: f64 = 10.0;

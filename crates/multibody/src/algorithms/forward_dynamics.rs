@@ -46,8 +46,8 @@ pub fn forward_dynamics(
 /// Largest number of fixed-point passes of [`consistent_accelerations`] on the multipliers.
 const MAX_MULTIPLIER_PASSES: usize = 50;
 
-/// Makes the accelerations and multipliers of a GGL state (numerics §4.2) consistent with its
-/// (t, q, v) and the current modes of the force elements, for a restart after a switch that
+/// Makes the accelerations and multipliers of a GGL state (docs/numerics.md#ggl) consistent with
+/// its (t, q, v) and the current modes of the force elements, for a restart after a switch that
 /// makes the forces jump (a damped stop touching, thesis §4.1.2): q' = v and μ = 0 (the state
 /// satisfies h = 0 and G v + ∂h/∂t = 0 already), v' and λ from the acceleration-level system
 /// of [`forward_dynamics`]. Elements reading multipliers see the λ of the previous pass (from

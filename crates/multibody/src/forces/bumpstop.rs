@@ -15,7 +15,8 @@ pub enum BumpstopLaw {
         width_m: f64,
     },
     /// Linear law k p switched by events at p = 0 (modes: −1 compression contact, 0 free,
-    /// +1 extension contact); within a mode the force is smooth (IDA's advice, numerics §4.5).
+    /// +1 extension contact); within a mode the force is smooth (IDA's advice,
+    /// docs/numerics.md#discontinuities).
     Switched,
 }
 

@@ -4,7 +4,7 @@
 //! Volumes (chambers, pipe cells) own the states and their balance rows; flow elements add mass
 //! and enthalpy flows into the volumes they connect and own no state unless their law has one
 //! (differential pipes own their mass flow, the discretised pipe its cells and faces), after
-//! the volume/flow split of `Modelica.Fluid` (design-anchors §6). Flows are positive from port a
+//! the volume/flow split of the `Modelica.Fluid` library. Flows are positive from port a
 //! (`from`) to port b (`to`).
 //!
 //! # Contract with the assembler of a larger DAE

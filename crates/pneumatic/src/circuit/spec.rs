@@ -168,7 +168,7 @@ pub struct InitialSpec {
 #[serde(rename_all = "kebab-case")]
 pub enum Switching {
     /// Root functions at the dead-band edges and set points, a mode flag per valve opening
-    /// switched at the located event (numerics.md §4.5).
+    /// switched at the located event (docs/numerics.md#discontinuities).
     #[default]
     Events,
     /// No events: the C¹ tabulated characteristics are evaluated everywhere.

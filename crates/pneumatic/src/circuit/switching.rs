@@ -1,8 +1,8 @@
-//! Valve modes (numerics.md §4.5): every valve opening with a dead band or a set point is a
-//! *zone* with a root function g, open while g > 0. The flow law has a smooth extension across
-//! the zone edge (the tabulated characteristic is exactly zero there), the flag held in the
-//! workspace decides whether it is evaluated, and the integrator switches the flag at the located
-//! root. With `options.switching = "smooth"` no zones exist.
+//! Valve modes (docs/numerics.md#discontinuities): every valve opening with a dead band or a
+//! set point is a *zone* with a root function g, open while g > 0. The flow law has a smooth
+//! extension across the zone edge (the tabulated characteristic is exactly zero there), the
+//! flag held in the workspace decides whether it is evaluated, and the integrator switches the
+//! flag at the located root. With `options.switching = "smooth"` no zones exist.
 
 use super::eval::CircuitWorkspace;
 use super::model::*;

@@ -1,7 +1,7 @@
 //! Discretised one-dimensional compressible pipe (thesis Eqs. 2.30–2.34), as a method-of-lines
 //! finite-volume model whose cells are states of the circuit's DAE.
 //!
-//! Scheme: a staggered grid (the `Modelica.Fluid.Pipes.DynamicPipe` layout, design-anchors §6).
+//! Scheme: a staggered grid (the layout of `Modelica.Fluid.Pipes.DynamicPipe`).
 //! N cells of length Δx = L/N own the conservative states m_k = ρAΔx [kg] and
 //! E_k = m_k(u + w²/2) [J] (Eq. 2.31: mass and total energy); the N + 1 faces own the mass flows
 //! q_j = ρwA [kg/s] (the momentum of Eq. 2.31). Cell balances (Eq. 2.30 with fluxes 2.32):

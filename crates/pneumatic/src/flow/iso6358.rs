@@ -1,5 +1,6 @@
 //! ISO 6358 flow-rate characteristic of a pneumatic restriction (thesis Eqs. 2.19, 2.35–2.36;
-//! standards.md §5), bidirectional, with a C¹ laminar region near zero pressure difference.
+//! docs/standards.md#iso6358), bidirectional, with a C¹ laminar region near zero pressure
+//! difference.
 //!
 //! q = C ρ_ref p₁ √(T_ref/T₁) ψ(p₂/p₁) with ψ = 1 when p₂/p₁ ≤ b (choked) and
 //! ψ = [1 − ((p₂/p₁ − b)/(1 − b))²]^m above (m = ½ in the 1989 form used by the thesis,
@@ -103,7 +104,7 @@ impl Iso6358 {
 mod tests {
     use super::*;
 
-    /// standards.md §7 item 8: C = 1e-8 m³/(s·Pa), 7 bar abs, 293.15 K, choked: 8.3 g/s.
+    /// docs/standards.md#iso6358: C = 1e-8 m³/(s·Pa), 7 bar abs, 293.15 K, choked: 8.3 g/s.
     #[test]
     fn choked_flow_8_3_grams_per_second() {
         let o = Iso6358::new(1e-8, 0.53);

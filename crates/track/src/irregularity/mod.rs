@@ -1,8 +1,8 @@
-//! Track irregularities synthesised from one-sided PSDs (`../shared/reference/standards.md` §3).
+//! Track irregularities synthesised from one-sided PSDs (docs/standards.md#irregularity-synthesis).
 //!
 //! Four independent components are synthesised — vertical profile z_v, alignment y_a,
 //! cross level h (height difference of the two rails over the base 2b = 1.5 m) and gauge
-//! deviation g — and combined per rail (standards.md §3.4 step 3):
+//! deviation g — and combined per rail (docs/standards.md#irregularity-synthesis item 3):
 //! z_L = z_v + h/2, z_R = z_v − h/2, y_L = y_a + g/2, y_R = y_a − g/2
 //! (y to the left, z up; a positive gauge deviation widens the track).
 

@@ -1,5 +1,5 @@
 //! One-sided PSDs of track irregularities, S(Ω) in m²/(rad/m), Ω = 2π/λ in rad/m
-//! (`../shared/reference/standards.md` §3.1 and §3.2).
+//! (docs/standards.md#ore-b176 and #fra).
 
 use crate::TrackError;
 
@@ -57,14 +57,14 @@ pub enum Spectrum {
     Fra(u8),
 }
 
-/// ORE B176 constants (standards.md §3.1 table): Ω_c, Ω_r, Ω_s (rad/m), b (m).
+/// ORE B176 constants (docs/standards.md#ore-b176): Ω_c, Ω_r, Ω_s (rad/m), b (m).
 const ORE_OMEGA_C: f64 = 0.8246;
 const ORE_OMEGA_R: f64 = 0.0206;
 const ORE_OMEGA_S: f64 = 0.4380;
 /// Half distance of the contact points used by the ORE cross-level spectrum (m).
 pub(crate) const ORE_HALF_BASE_M: f64 = 0.75;
 
-/// FRA constants (standards.md §3.2): k, Ω_c (rad/m), A_v and A_a (cm²·rad/m), Ω_s (rad/m).
+/// FRA constants (docs/standards.md#fra): k, Ω_c (rad/m), A_v and A_a (cm²·rad/m), Ω_s (rad/m).
 const FRA_K: f64 = 0.25;
 const FRA_OMEGA_C: f64 = 0.8245;
 const FRA_A_V: [f64; 6] = [1.2107, 1.0181, 0.6816, 0.5376, 0.2095, 0.0339];
@@ -86,8 +86,8 @@ impl Spectrum {
         }
     }
 
-    /// Whether the spectrum defines `component` (the FRA gauge spectrum has no verified
-    /// coefficients in the reference notes and is not provided).
+    /// Whether the spectrum defines `component` (the FRA gauge spectrum has no coefficients
+    /// confirmed by a second source and is not provided, docs/standards.md#fra).
     pub fn has(&self, component: Component) -> bool {
         !matches!((self, component), (Spectrum::Fra(_), Component::Gauge))
     }
@@ -138,8 +138,8 @@ impl Spectrum {
         }
     }
 
-    /// ORE B176 cross-level angle spectrum S_θ (rad²/(rad/m)) (standards.md §3.1); zero for
-    /// other spectra.
+    /// ORE B176 cross-level angle spectrum S_θ (rad²/(rad/m)) (docs/standards.md#ore-b176); zero
+    /// for other spectra.
     pub fn cross_level_angle_psd(&self, omega: f64) -> f64 {
         match self {
             Spectrum::OreB176Low | Spectrum::OreB176High => {

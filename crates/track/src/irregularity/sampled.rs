@@ -318,7 +318,7 @@ impl Irregularity {
         )
     }
 
-    /// Offsets of both rails at `s` (standards.md §3.4 step 3).
+    /// Offsets of both rails at `s` (docs/standards.md#irregularity-synthesis item 3).
     pub fn rails(&self, s: f64) -> RailPairOffsets {
         let v = self.component(Component::Vertical, s);
         let a = self.component(Component::Lateral, s);

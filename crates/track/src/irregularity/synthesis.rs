@@ -1,4 +1,4 @@
-//! Sum of cosines with random phases (Rice/Shinozuka), standards.md §3.4:
+//! Sum of cosines with random phases (Rice/Shinozuka), docs/standards.md#irregularity-synthesis:
 //! z(s) = Σ_k a_k cos(Ω_k s + φ_k), a_k = √(2 S(Ω_k) ΔΩ), φ_k ~ U(0, 2π).
 
 use super::SplitMix64;
@@ -14,7 +14,8 @@ pub struct SumOfCosines {
 
 impl SumOfCosines {
     /// `n` harmonics over [Ω_min, Ω_max] (rad/m) with ΔΩ = (Ω_max − Ω_min)/n. With `jitter`,
-    /// each Ω_k is drawn uniformly inside its bin (no periodicity, standards.md §3.4 practice 2);
+    /// each Ω_k is drawn uniformly inside its bin (no periodicity,
+    /// docs/standards.md#irregularity-synthesis item 2);
     /// without, Ω_k is the bin midpoint. Draw order per harmonic: jitter, then phase.
     pub fn new(
         psd: impl Fn(f64) -> f64,

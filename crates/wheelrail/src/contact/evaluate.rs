@@ -179,7 +179,7 @@ pub struct WheelsetKinematics {
 }
 
 /// Half the distance over which a cross level tilts the rail pair (m): the base 2b = 1.5 m of
-/// the cross-level definition (`../shared/reference/standards.md` §3.1, §3.4).
+/// the cross-level definition (docs/standards.md#ore-b176, #irregularity-synthesis).
 pub const RAIL_HALF_BASE_M: f64 = 0.75;
 
 /// The displaced rail pair at one abscissa as a rigid frame: mean lateral and vertical offset,

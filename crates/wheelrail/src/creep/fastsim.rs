@@ -1,6 +1,6 @@
 //! Kalker's simplified theory, FASTSIM (Kalker 1982, VSD 11:1–13), with the three
 //! flexibilities of CONTACT `m_hertz.f90::simpflex` so that the small-creep limit is Kalker's
-//! linear theory (wheel-rail.md §3b): L1 = 8a/(3 C11 G), L2 = 8a/(3 C22 G),
+//! linear theory (docs/wheel-rail.md#creep-laws): L1 = 8a/(3 C11 G), L2 = 8a/(3 C22 G),
 //! L3 = π a²/(4 C23 G √(ab)).
 //!
 //! The ellipse is cut into `ny` strips in y, each strip into `nx` elements over its chord.

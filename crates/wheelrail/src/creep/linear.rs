@@ -1,4 +1,4 @@
-//! Kalker's linear theory (wheel-rail.md §3a note 3):
+//! Kalker's linear theory (docs/wheel-rail.md#creep-laws):
 //! F_x = −G ab C11 ξ, F_y = −G ab C22 η − G (ab)^{3/2} C23 φ,
 //! M_z = G (ab)^{3/2} C23 η − G (ab)² C33 φ.
 

@@ -1,4 +1,4 @@
-//! Tangential contact: creep force laws (wheel-rail.md §3a, §3b), selectable per vehicle.
+//! Tangential contact: creep force laws (docs/wheel-rail.md#creep-laws), selectable per vehicle.
 //!
 //! Conventions (Kalker): x rolling direction, y lateral in the contact plane, z the contact
 //! normal pointing into the wheel, (x, y, z) right-handed. Creepages are the rigid slip of the

@@ -1,5 +1,5 @@
 //! Polach's method (Polach 1999/2000, "A fast wheel-rail forces calculation computer code",
-//! VSD 33 Suppl.), as in OpenVSD `Polach_Creepforce` (wheel-rail.md §3b).
+//! VSD 33 Suppl.), as in OpenVSD `Polach_Creepforce` (docs/wheel-rail.md#creep-laws).
 //!
 //! s_yC = η + φ a if |η + φ a| > |η| else η; s_C = |(ξ, s_yC)|, s = |(ξ, η)|;
 //! c_jj = |(C11 ξ/s, C22 η/s)|; ε = π G a b c_jj s_C/(4 Q μ);

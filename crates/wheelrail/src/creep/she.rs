@@ -1,6 +1,6 @@
 //! Shen–Hedrick–Elkins (1983), as in DYTSI `WheelSetComponent.cpp::SHE` and OpenVSD
-//! `SHE_Creepforce` (wheel-rail.md §3b): F_R = |(F_x, F_y)| of linear theory, u = F_R/(μN),
-//! F'_R = μN (u − u²/3 + u³/27) for u < 3, μN beyond; F_x, F_y scaled by F'_R/F_R.
+//! `SHE_Creepforce` (docs/wheel-rail.md#creep-laws): F_R = |(F_x, F_y)| of linear theory,
+//! u = F_R/(μN), F'_R = μN (u − u²/3 + u³/27) for u < 3, μN beyond; F_x, F_y scaled by F'_R/F_R.
 
 use super::{CreepForces, CreepInput, linear::kalker_linear};
 

@@ -1,5 +1,5 @@
-//! Equivalent conicity by EN 15302 (wheel-rail.md §3f): Annex B, integration of the nonlinear
-//! kinematic (Klingel) equation, and Annex C, linear regression of Δr.
+//! Equivalent conicity by EN 15302 (docs/wheel-rail.md#conicity): Annex B, integration of the
+//! nonlinear kinematic (Klingel) equation, and Annex C, linear regression of Δr.
 
 use std::f64::consts::PI;
 

@@ -66,7 +66,8 @@ pub struct WheelsetGeometrySpec {
 
 impl WheelsetGeometrySpec {
     /// S1002 wheels of nominal radius `r0` on 60E1 rails inclined 1:40, gauge 1435 mm,
-    /// back-to-back 1360 mm (the Manchester contact benchmark set-up, wheel-rail.md §1.6).
+    /// back-to-back 1360 mm (the Manchester contact benchmark set-up,
+    /// docs/wheel-rail.md#manchester-contact-benchmark).
     pub fn s1002_60e1(nominal_radius_m: f64) -> Self {
         let w = crate::profile::s1002(nominal_radius_m);
         let r = crate::profile::rail_60e1();

@@ -78,8 +78,8 @@ impl ProfileCurve {
 
     /// Curvature d²z/dy² averaged over ±`half_window` (m) by a central difference of slopes:
     /// robust to the slight slope and value mismatches at the joins of analytic sections and to
-    /// measurement noise (wheel-rail.md §3d: "smooth or spline the profile before taking
-    /// curvatures").
+    /// measurement noise (docs/wheel-rail.md#profiles: the analytic sections join to 1e-4 mm
+    /// only).
     pub fn smoothed_second_derivative(&self, y: f64, half_window: f64) -> f64 {
         let lo = (y - half_window).max(self.y_min());
         let hi = (y + half_window).min(self.y_max());

@@ -1,4 +1,4 @@
-//! Wheel and rail profiles (`../shared/reference/wheel-rail.md` §3d).
+//! Wheel and rail profiles (docs/wheel-rail.md#profiles).
 //!
 //! Every profile is a graph z(y) in its own cross-section coordinates with y positive towards
 //! the field side (away from the flange, away from the track centre) and z up, sampled on a

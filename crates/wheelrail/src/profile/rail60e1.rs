@@ -1,5 +1,5 @@
 //! The 60E1 (UIC60) rail head (EN 13674-1): R300 crown, R80 and R13 arcs, 1:20 flanks
-//! (wheel-rail.md §3d, after `rohrbecka/EN13674`).
+//! (docs/wheel-rail.md#profiles, after `rohrbecka/EN13674`).
 
 use super::{PROFILE_STEP_M, ProfileCurve, RailProfile};
 

@@ -1,5 +1,5 @@
 //! The S1002 wheel profile (EN 13715 / UIC 510-2), from its analytic sections
-//! (wheel-rail.md §3d, after the DLR `s1002.py` of H. Netter).
+//! (docs/wheel-rail.md#profiles, after the DLR `s1002.py` of H. Netter).
 
 use super::{PROFILE_STEP_M, ProfileCurve, WheelProfile};
 
