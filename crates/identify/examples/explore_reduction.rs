@@ -1,6 +1,6 @@
-//! Prints the reduction of a dataset (default: the shared bench example): dynamic stiffness
-//! and loss angle per configuration and frequency, step relaxations, quasi-static gaps,
-//! deflate lines.
+//! Prints the reduction of a dataset (default: the repository's bench example,
+//! `examples/data/bench_example`): dynamic stiffness and loss angle per configuration and
+//! frequency, step relaxations, quasi-static gaps, deflate lines.
 //!
 //! `cargo run --release -p pneumetro-identify --example explore_reduction [DATASET_DIR]`
 
@@ -12,7 +12,12 @@ fn main() {
     let dir = std::env::args()
         .nth(1)
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("../shared/measured/bench_example"));
+        .unwrap_or_else(|| {
+            PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../examples/data/bench_example"
+            ))
+        });
     let t0 = std::time::Instant::now();
     let ds = match Dataset::load(&dir) {
         Ok(d) => d,

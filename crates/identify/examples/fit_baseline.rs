@@ -2,6 +2,7 @@
 //! identifiability flags, the objective per test and the wall time.
 //!
 //! `cargo run --release -p pneumetro-identify --example fit_baseline [DATASET_DIR]`
+//! (DATASET_DIR defaults to the repository's `examples/data/bench_example`).
 
 use pneumetro_identify::dataset::Dataset;
 use pneumetro_identify::model::Numerics;
@@ -14,7 +15,12 @@ fn main() {
     let dir = std::env::args()
         .nth(1)
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("../shared/measured/bench_example"));
+        .unwrap_or_else(|| {
+            PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../examples/data/bench_example"
+            ))
+        });
     let t0 = std::time::Instant::now();
     let ds = Dataset::load(&dir).unwrap_or_else(|e| panic!("{e}"));
     let red = reduce_dataset(&ds).unwrap_or_else(|e| panic!("{e}"));

@@ -3,6 +3,7 @@
 //! example).
 //!
 //! `cargo run --release -p pneumetro-identify --example identify_dataset [DATASET_DIR [OUT_DIR]]`
+//! (DATASET_DIR defaults to the repository's `examples/data/bench_example`).
 
 use pneumetro_identify::dataset::Dataset;
 use pneumetro_identify::workflow::{IdentifyOptions, identify};
@@ -12,7 +13,12 @@ fn main() {
     let dir = std::env::args()
         .nth(1)
         .map(PathBuf::from)
-        .unwrap_or_else(|| PathBuf::from("../shared/measured/bench_example"));
+        .unwrap_or_else(|| {
+            PathBuf::from(concat!(
+                env!("CARGO_MANIFEST_DIR"),
+                "/../../examples/data/bench_example"
+            ))
+        });
     let t0 = std::time::Instant::now();
     let ds = Dataset::load(&dir).unwrap_or_else(|e| panic!("{e}"));
     let (d, red, fits) = identify(

@@ -109,7 +109,7 @@ pub struct ProtocolOptions {
 }
 
 impl ProtocolOptions {
-    /// The bench protocol of the issue (like the shared bench example): 12 frequencies
+    /// The bench protocol of the issue (like `examples/data/bench_example`): 12 frequencies
     /// 0.5–20 Hz; long at 1 and 2.5 mm, short at 1 and 2.5 mm, long with orifice and
     /// bellows alone at 2.5 mm; quasi-static, steps and deflate at 3 and 5 bar.
     pub fn bench() -> Self {
