@@ -41,15 +41,19 @@ pub fn run(args: Args, g: &Global) -> Result<(), CliError> {
         verbose: !g.quiet,
         ..Default::default()
     };
-    let (d, red, fits) = pool
+    let run = pool
         .install(|| identify(&ds, &opts))
         .map_err(|e| CliError::Failed(e.to_string()))?;
-    let (base, fin) = (
-        fits.first().expect("baseline fit"),
-        fits.last().expect("final fit"),
-    );
-    write_report(&args.out, &ds, &red, &d, base, fin)
-        .map_err(|e| CliError::Failed(format!("{}: {e}", args.out.display())))?;
+    let d = &run.diagnosis;
+    write_report(
+        &args.out,
+        &ds,
+        &run.reductions,
+        d,
+        run.baseline_fit(),
+        run.final_fit(),
+    )
+    .map_err(|e| CliError::Failed(format!("{}: {e}", args.out.display())))?;
     println!("verdict: {}", d.verdict);
     for m in &d.accepted {
         println!("accepted: {}", m.mechanism);

@@ -27,8 +27,9 @@ fn main() {
             let proto = Protocol::new(&ProtocolOptions::sine_band(amps, &band));
             let (ds, truth) = generate_dataset_sized("rubber_friction", seed, size, &proto)
                 .unwrap_or_else(|e| panic!("{e}"));
-            let (d, _, _) =
-                identify(&ds, &IdentifyOptions::default()).unwrap_or_else(|e| panic!("{e}"));
+            let d = identify(&ds, &IdentifyOptions::default())
+                .unwrap_or_else(|e| panic!("{e}"))
+                .diagnosis;
             println!(
                 "size {size} amplitudes {}: truth {:?}; verdict {} {:?} accepted {:?} separating {:?} ({:.1} s)",
                 amps.len(),

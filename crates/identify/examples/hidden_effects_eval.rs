@@ -50,7 +50,9 @@ fn run_with(
         verbose,
         ..Default::default()
     };
-    let (d, _, _) = identify(&ds, &opts).unwrap_or_else(|e| panic!("{effect} seed {seed}: {e}"));
+    let d = identify(&ds, &opts)
+        .unwrap_or_else(|e| panic!("{effect} seed {seed}: {e}"))
+        .diagnosis;
     println!(
         "{effect} seed {seed}: verdict {}, accepted {:?}, held-out ratio {:.3}, {:.1} s",
         d.verdict,

@@ -15,7 +15,7 @@ fn main() {
         .unwrap_or_else(|| PathBuf::from("../shared/measured/bench_example"));
     let t0 = std::time::Instant::now();
     let ds = Dataset::load(&dir).unwrap_or_else(|e| panic!("{e}"));
-    let (d, red, fits) = identify(
+    let run = identify(
         &ds,
         &IdentifyOptions {
             verbose: true,
@@ -23,6 +23,7 @@ fn main() {
         },
     )
     .unwrap_or_else(|e| panic!("{e}"));
+    let d = &run.diagnosis;
     for p in &d.decision_path {
         println!("{p}");
     }
@@ -41,10 +42,10 @@ fn main() {
         pneumetro_identify::report::write_report(
             std::path::Path::new(&out),
             &ds,
-            &red,
-            &d,
-            fits.first().expect("baseline"),
-            fits.last().expect("final"),
+            &run.reductions,
+            d,
+            run.baseline_fit(),
+            run.final_fit(),
         )
         .unwrap_or_else(|e| panic!("{out}: {e}"));
     }

@@ -24,7 +24,7 @@ fn run(effect: &str, seed: u64) -> (Diagnosis, Truth) {
         candidate_iterations: 10,
         ..Default::default()
     };
-    let (d, _, _) = identify(&ds, &opts).expect("identify");
+    let d = identify(&ds, &opts).expect("identify").diagnosis;
     eprintln!(
         "{effect} seed {seed}: verdict {}, accepted {:?}, held-out ratio {:.3}, {:.0} s",
         d.verdict,
@@ -166,7 +166,9 @@ fn confusable_pair_is_ambiguous_until_the_second_amplitude() {
         let proto = Protocol::new(&ProtocolOptions::sine_band(amplitudes, &band));
         let (ds, truth) =
             generate_dataset_sized("rubber_friction", 8101, 0.16, &proto).expect("generate");
-        let (d, _, _) = identify(&ds, &IdentifyOptions::default()).expect("identify");
+        let d = identify(&ds, &IdentifyOptions::default())
+            .expect("identify")
+            .diagnosis;
         (d, truth)
     };
     let (one, _) = identify_with(&[0.0025]);

@@ -108,11 +108,21 @@ pub fn draw_replicate(obj: &Objective<'_>, rng: &mut Rng) -> Replicate {
     }
 }
 
+/// The least-squares solution of a linearised model.
+pub struct LinearRefit {
+    /// Remaining objective |e − J δ|², in the units of e².
+    pub objective: f64,
+    /// The minimising step δ, one entry a column of J.
+    pub step: DVector<f64>,
+}
+
 /// Least-squares projection: min_δ |e − J δ|², by SVD with a relative singular-value cut.
-/// Returns (objective, δ).
-pub fn linear_refit(j: &DMatrix<f64>, e: &DVector<f64>) -> (f64, DVector<f64>) {
+pub fn linear_refit(j: &DMatrix<f64>, e: &DVector<f64>) -> LinearRefit {
     if j.ncols() == 0 {
-        return (e.norm_squared(), DVector::zeros(0));
+        return LinearRefit {
+            objective: e.norm_squared(),
+            step: DVector::zeros(0),
+        };
     }
     let svd = j.clone().svd(true, true);
     let smax = svd.singular_values.max();
@@ -120,7 +130,10 @@ pub fn linear_refit(j: &DMatrix<f64>, e: &DVector<f64>) -> (f64, DVector<f64>) {
         .solve(e, 1e-10 * smax.max(1e-300))
         .unwrap_or_else(|_| DVector::zeros(j.ncols()));
     let r = e - j * &delta;
-    (r.norm_squared(), delta)
+    LinearRefit {
+        objective: r.norm_squared(),
+        step: delta,
+    }
 }
 
 fn scaled(j: &DMatrix<f64>, s: &[f64], cols: &[usize]) -> DMatrix<f64> {
@@ -137,7 +150,7 @@ pub fn gof_null(obj: &Objective<'_>, jac: &DMatrix<f64>, replicates: usize, seed
         .map(|b| {
             let mut rng = Rng::stream(seed, b as u64);
             let rep = draw_replicate(obj, &mut rng);
-            linear_refit(&scaled(jac, &rep.row_scale, &cols), &rep.e).0
+            linear_refit(&scaled(jac, &rep.row_scale, &cols), &rep.e).objective
         })
         .collect()
 }
@@ -161,11 +174,11 @@ pub fn lr_null(
         .map(|b| {
             let mut rng = Rng::stream(seed ^ 0x5151, b as u64);
             let rep = draw_replicate(obj, &mut rng);
-            let (j1, d1) = linear_refit(&scaled(jac_ext, &rep.row_scale, &all), &rep.e);
-            let (j0, _) = linear_refit(&scaled(jac_ext, &rep.row_scale, base_cols), &rep.e);
+            let extended = linear_refit(&scaled(jac_ext, &rep.row_scale, &all), &rep.e);
+            let base = linear_refit(&scaled(jac_ext, &rep.row_scale, base_cols), &rep.e);
             match boundary_col {
-                Some(c) if d1[c] < 0.0 => 0.0,
-                _ => (j0 - j1).max(0.0),
+                Some(c) if extended.step[c] < 0.0 => 0.0,
+                _ => (base.objective - extended.objective).max(0.0),
             }
         })
         .collect()

@@ -31,17 +31,41 @@ fn mean(v: &[f64]) -> f64 {
     }
 }
 
+/// The features of a fit's residual and its misfit by group of tests.
+pub struct ResidualFeatures {
+    pub features: Vec<Feature>,
+    /// One entry a group (sine configuration and band, time-domain kind and configuration),
+    /// in the order of the group names.
+    pub groups: Vec<GroupMisfit>,
+}
+
+/// Sum of squared normalised residuals of a group and their number.
+#[derive(Default)]
+struct GroupSum {
+    sum_squares: f64,
+    n: usize,
+}
+
+/// The loss deficit of one sine dwell's stiffness.
+struct LossDeficit {
+    frequency_hz: f64,
+    amplitude_m: f64,
+    /// −Im of the stiffness residual (model − data), in standard errors: positive = the
+    /// model dissipates too little.
+    sigma: f64,
+}
+
 /// Computes the features of a fit's residual `r`.
-pub fn features(obj: &Objective<'_>, r: &[f64]) -> (Vec<Feature>, Vec<GroupMisfit>) {
+pub fn features(obj: &Objective<'_>, r: &[f64]) -> ResidualFeatures {
     let m = &obj.ds.manifest;
     let mut out = Vec::new();
-    let mut groups: std::collections::BTreeMap<String, (f64, usize)> = Default::default();
+    let mut groups: std::collections::BTreeMap<String, GroupSum> = Default::default();
     let mut add_group = |g: String, v: &[f64]| {
-        let e = groups.entry(g).or_insert((0.0, 0));
-        e.0 += v.iter().map(|x| x * x).sum::<f64>();
-        e.1 += v.len();
+        let e = groups.entry(g).or_default();
+        e.sum_squares += v.iter().map(|x| x * x).sum::<f64>();
+        e.n += v.len();
     };
-    let mut loss_excess: Vec<(f64, f64, f64)> = Vec::new(); // (f, amplitude, Im residual of K in σ)
+    let mut loss_excess: Vec<LossDeficit> = Vec::new();
     let mut tank_hf_long = Vec::new();
     let mut tank_hf_other = Vec::new();
     let mut bellows_lf = Vec::new();
@@ -74,11 +98,11 @@ pub fn features(obj: &Objective<'_>, r: &[f64]) -> (Vec<Feature>, Vec<GroupMisfi
                     let pair = [rb[2 * ci], rb[2 * ci + 1]];
                     match c.name {
                         // model − data in Im K: negative = model lacks loss
-                        "stiffness" => loss_excess.push((
-                            *frequency_hz,
-                            spec.amplitude_m.unwrap_or(0.0),
-                            -pair[1],
-                        )),
+                        "stiffness" => loss_excess.push(LossDeficit {
+                            frequency_hz: *frequency_hz,
+                            amplitude_m: spec.amplitude_m.unwrap_or(0.0),
+                            sigma: -pair[1],
+                        }),
                         "tank_gain" if *frequency_hz >= 10.0 => {
                             let v = pair[0] * pair[0] + pair[1] * pair[1];
                             if long {
@@ -100,25 +124,25 @@ pub fn features(obj: &Objective<'_>, r: &[f64]) -> (Vec<Feature>, Vec<GroupMisfi
         }
     }
     if !loss_excess.is_empty() {
-        let all: Vec<f64> = loss_excess.iter().map(|x| x.2).collect();
+        let all: Vec<f64> = loss_excess.iter().map(|x| x.sigma).collect();
         out.push(Feature {
             name: "force_loss_deficit_sigma".into(),
             value: mean(&all),
             reading: "mean of (measured − model) imaginary part of the dynamic stiffness, in standard errors: positive = the model dissipates too little in the force channel".into(),
         });
-        let mut amps: Vec<f64> = loss_excess.iter().map(|x| x.1).collect();
+        let mut amps: Vec<f64> = loss_excess.iter().map(|x| x.amplitude_m).collect();
         amps.sort_by(|a, b| a.partial_cmp(b).unwrap());
         amps.dedup_by(|a, b| (*a - *b).abs() < 1e-5);
         if amps.len() >= 2 {
             let lo: Vec<f64> = loss_excess
                 .iter()
-                .filter(|x| (x.1 - amps[0]).abs() < 1e-5)
-                .map(|x| x.2)
+                .filter(|x| (x.amplitude_m - amps[0]).abs() < 1e-5)
+                .map(|x| x.sigma)
                 .collect();
             let hi: Vec<f64> = loss_excess
                 .iter()
-                .filter(|x| (x.1 - amps[amps.len() - 1]).abs() < 1e-5)
-                .map(|x| x.2)
+                .filter(|x| (x.amplitude_m - amps[amps.len() - 1]).abs() < 1e-5)
+                .map(|x| x.sigma)
                 .collect();
             out.push(Feature {
                 name: "loss_deficit_small_over_large_amplitude".into(),
@@ -131,10 +155,21 @@ pub fn features(obj: &Objective<'_>, r: &[f64]) -> (Vec<Feature>, Vec<GroupMisfi
             });
         }
         // slope of loss deficit with frequency
-        let fm = mean(&loss_excess.iter().map(|x| x.0).collect::<Vec<_>>());
+        let fm = mean(
+            &loss_excess
+                .iter()
+                .map(|x| x.frequency_hz)
+                .collect::<Vec<_>>(),
+        );
         let dm = mean(&all);
-        let sxy: f64 = loss_excess.iter().map(|x| (x.0 - fm) * (x.2 - dm)).sum();
-        let sxx: f64 = loss_excess.iter().map(|x| (x.0 - fm).powi(2)).sum();
+        let sxy: f64 = loss_excess
+            .iter()
+            .map(|x| (x.frequency_hz - fm) * (x.sigma - dm))
+            .sum();
+        let sxx: f64 = loss_excess
+            .iter()
+            .map(|x| (x.frequency_hz - fm).powi(2))
+            .sum();
         out.push(Feature {
             name: "loss_deficit_slope_sigma_per_hz".into(),
             value: sxy / sxx.max(1e-12),
@@ -214,11 +249,14 @@ pub fn features(obj: &Objective<'_>, r: &[f64]) -> (Vec<Feature>, Vec<GroupMisfi
     }
     let groups = groups
         .into_iter()
-        .map(|(g, (s, n))| GroupMisfit {
+        .map(|(g, GroupSum { sum_squares, n })| GroupMisfit {
             group: g,
-            mean_square: s / n.max(1) as f64,
+            mean_square: sum_squares / n.max(1) as f64,
             n,
         })
         .collect();
-    (out, groups)
+    ResidualFeatures {
+        features: out,
+        groups,
+    }
 }
