@@ -64,26 +64,37 @@ pub fn gamma_q(a: f64, x: f64) -> f64 {
     }
 }
 
+/// Floor of |c| and |d| in the modified Lentz iteration (Press et al., Numerical Recipes
+/// §5.2), so that neither divides by zero.
+const LENTZ_TINY: f64 = 1e-300;
+
+/// One term of the modified Lentz evaluation of a continued fraction
+/// f = b₀ + a₁/(b₁ + a₂/(b₂ + …)): with the partial numerator `an` and denominator `bn`,
+/// d ← 1/(bₙ + aₙ·d) and c ← bₙ + aₙ/c; returns the factor Δ = c·d by which the running
+/// value of f is multiplied (|Δ − 1| small: converged).
+fn lentz_term(an: f64, bn: f64, c: &mut f64, d: &mut f64) -> f64 {
+    *d = an * *d + bn;
+    if d.abs() < LENTZ_TINY {
+        *d = LENTZ_TINY;
+    }
+    *c = bn + an / *c;
+    if c.abs() < LENTZ_TINY {
+        *c = LENTZ_TINY;
+    }
+    *d = 1.0 / *d;
+    *d * *c
+}
+
 fn gamma_q_cf(a: f64, x: f64) -> f64 {
     // Modified Lentz evaluation of the continued fraction.
-    let tiny = 1e-300;
     let mut b = x + 1.0 - a;
-    let mut c = 1.0 / tiny;
+    let mut c = 1.0 / LENTZ_TINY;
     let mut d = 1.0 / b;
     let mut h = d;
     for i in 1..10_000 {
         let an = -(i as f64) * (i as f64 - a);
         b += 2.0;
-        d = an * d + b;
-        if d.abs() < tiny {
-            d = tiny;
-        }
-        c = b + an / c;
-        if c.abs() < tiny {
-            c = tiny;
-        }
-        d = 1.0 / d;
-        let del = d * c;
+        let del = lentz_term(an, b, &mut c, &mut d);
         h *= del;
         if (del - 1.0).abs() < 1e-16 {
             break;
@@ -108,41 +119,24 @@ pub fn beta_inc(a: f64, b: f64, x: f64) -> f64 {
     }
 }
 
+/// Continued fraction of the incomplete beta function (Numerical Recipes §6.4), by the
+/// modified Lentz method: even and odd terms alternate.
 fn beta_cf(a: f64, b: f64, x: f64) -> f64 {
-    let tiny = 1e-300;
     let (qab, qap, qam) = (a + b, a + 1.0, a - 1.0);
     let mut c = 1.0;
     let mut d = 1.0 - qab * x / qap;
-    if d.abs() < tiny {
-        d = tiny;
+    if d.abs() < LENTZ_TINY {
+        d = LENTZ_TINY;
     }
     d = 1.0 / d;
     let mut h = d;
     for m in 1..10_000 {
         let m = m as f64;
         let m2 = 2.0 * m;
-        let aa = m * (b - m) * x / ((qam + m2) * (a + m2));
-        d = 1.0 + aa * d;
-        if d.abs() < tiny {
-            d = tiny;
-        }
-        c = 1.0 + aa / c;
-        if c.abs() < tiny {
-            c = tiny;
-        }
-        d = 1.0 / d;
-        h *= d * c;
-        let aa = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
-        d = 1.0 + aa * d;
-        if d.abs() < tiny {
-            d = tiny;
-        }
-        c = 1.0 + aa / c;
-        if c.abs() < tiny {
-            c = tiny;
-        }
-        d = 1.0 / d;
-        let del = d * c;
+        let even = m * (b - m) * x / ((qam + m2) * (a + m2));
+        h *= lentz_term(even, 1.0, &mut c, &mut d);
+        let odd = -(a + m) * (qab + m) * x / ((a + m2) * (qap + m2));
+        let del = lentz_term(odd, 1.0, &mut c, &mut d);
         h *= del;
         if (del - 1.0).abs() < 1e-16 {
             break;
