@@ -25,6 +25,15 @@ fn def(name: &str, unit: &str, lower: f64, upper: f64, start: f64, affects: Affe
     }
 }
 
+/// A quasi-static branch of a bellows + tank test: its relative pressure slope and the line
+/// to the tank.
+struct TankBranchSlope {
+    /// −(dp/dz)/p_abs, 1/m.
+    ratio_per_m: f64,
+    /// Manifest index of the line (none: the bellows alone).
+    line: Option<usize>,
+}
+
 /// Starting values from the reductions.
 pub fn initial_guess(ds: &Dataset, red: &[TestReduction]) -> RigParameters {
     let m = &ds.manifest;
@@ -54,16 +63,19 @@ pub fn initial_guess(ds: &Dataset, red: &[TestReduction]) -> RigParameters {
                 let ratio = -b.pressure_slope_pa_per_m / p_abs;
                 match t.assembly {
                     Assembly::Bellows => r_b.push(ratio),
-                    Assembly::BellowsTank => r_bt.push((ratio, t.line)),
+                    Assembly::BellowsTank => r_bt.push(TankBranchSlope {
+                        ratio_per_m: ratio,
+                        line: t.line,
+                    }),
                 }
             }
         }
     }
     if let (false, false, Some(tank)) = (r_b.is_empty(), r_bt.is_empty(), m.tank.as_ref()) {
         let rb = r_b.iter().sum::<f64>() / r_b.len() as f64;
-        let rbt = r_bt.iter().map(|x| x.0).sum::<f64>() / r_bt.len() as f64;
+        let rbt = r_bt.iter().map(|x| x.ratio_per_m).sum::<f64>() / r_bt.len() as f64;
         let line_v = r_bt[0]
-            .1
+            .line
             .map(|k| {
                 0.25 * std::f64::consts::PI * m.lines[k].diameter_m.powi(2) * m.lines[k].length_m
             })
