@@ -1,4 +1,4 @@
-//! Data reduction with uncertainties (§3.8 step 1): sine dwells, step relaxations,
+//! Data reduction with uncertainties (docs/identification.md#workflow, step 1): sine dwells, step relaxations,
 //! quasi-static branches and deflate force–pressure lines.
 
 pub mod complex_stats;

@@ -1,4 +1,4 @@
-//! Writes `diagnosis.json`, `report.md` and the SVG plots of a run (issue step 6): measured
+//! Writes `diagnosis.json`, `report.md` and the SVG plots of a run (docs/identification.md#workflow, step 6): measured
 //! vs baseline vs extended dynamic stiffness and loss angle against frequency per
 //! configuration, step relaxations, quasi-static loops; the named cause in plain words and the
 //! held-out gain.

@@ -208,7 +208,7 @@ pub struct Uncertainty {
     pub reasons: Vec<String>,
 }
 
-/// Correlation above which two parameters are flagged (§3.8 step 2).
+/// Correlation above which two parameters are flagged (docs/identification.md#workflow, step 2).
 pub const CORRELATION_FLAG: f64 = 0.95;
 /// Scaled singular value below which a direction is taken as unidentifiable.
 pub const SINGULAR_FLAG: f64 = 1e-3;

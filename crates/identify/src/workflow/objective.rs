@@ -1,4 +1,4 @@
-//! The weighted least-squares objective of §3.8 step 2: every test becomes a block of
+//! The weighted least-squares objective of docs/identification.md#workflow, step 2: every test becomes a block of
 //! weighted residuals — sine dwells in the frequency domain (transfer ratios, weighted by
 //! their period-to-period scatter), step, quasi-static and deflate tests in the time domain
 //! (window means, weighted by the noise estimated from a quiet segment, with the per-test
