@@ -357,11 +357,11 @@ fn main() {
     };
     if want("loading") {
         for &(restart, tag) in variants {
-            let sc = LoadingScenario {
+            let mut sc = LoadingScenario {
                 heat_transfer_w_per_k: Some(10.0),
-                restart_on_valve_switches: restart,
                 ..Default::default()
             };
+            sc.solver.restart_on_valve_switches = restart;
             match run_loading(&spec, &sc) {
                 Ok(r) => line(
                     &format!("loading h_eq 10{tag}"),

@@ -128,7 +128,7 @@ impl Registry {
         let mut r = Registry::new();
         r.register(crate::experiments::synthetic::Synthetic);
         r.register_benchmark(crate::experiments::synthetic::benchmark());
-        r.register(crate::experiments::loading::Loading);
+        r.register_experiment(crate::experiments::loading::Loading);
         r.register_experiment(crate::experiments::dqq::Dqq);
         r.register(crate::experiments::curve::Curve);
         r.register(crate::experiments::comfort::Comfort);

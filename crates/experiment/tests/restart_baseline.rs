@@ -15,11 +15,11 @@ fn restarting_at_every_valve_switch_changes_cost_not_result() {
     )))
     .unwrap();
     let run = |restart: bool| {
-        let sc = LoadingScenario {
+        let mut sc = LoadingScenario {
             heat_transfer_w_per_k: Some(10.0),
-            restart_on_valve_switches: restart,
             ..Default::default()
         };
+        sc.solver.restart_on_valve_switches = restart;
         let r = run_loading(&spec, &sc).unwrap();
         println!(
             "restart {restart}: injected {:.5} kg; {}",

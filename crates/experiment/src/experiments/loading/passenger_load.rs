@@ -12,14 +12,16 @@
 //! §4.1.1), the lateral path follows Fig. 4.10b: from the right-hand door to the centre during
 //! the ingress, back toward the door in proportion to the load leaving during the exit.
 
-use crate::experiments::vehicle_run::{AirColumns, push_circuit_log, start_solver};
-use pneumetro_dae::{Dae, SolverOptions, SolverStats, Tolerance};
+use crate::contract::{Channel, Channels, ExperimentError, Sink};
+use crate::experiments::vehicle_run::{AirColumns, push_circuit_log};
+use crate::solver::SolverSettings;
+use pneumetro_dae::{Dae, SolverStats};
 use pneumetro_multibody::force_element_outputs;
 use pneumetro_multibody::forces::{AppliedLoad, LoadDirection, Table1D};
 use pneumetro_multibody::spatial::Vec3;
 use pneumetro_vehicle::equilibrium::{Equilibrium, EquilibriumOptions, solve_equilibrium};
 use pneumetro_vehicle::secondary::{PneumaticOptions, PneumaticSecondary};
-use pneumetro_vehicle::{BuildOptions, Vehicle, VehicleDae, VehicleError, VehicleSpec};
+use pneumetro_vehicle::{BuildOptions, Vehicle, VehicleDae, VehicleSpec};
 use std::sync::Arc;
 use std::time::Instant;
 
@@ -52,12 +54,8 @@ pub struct LoadingScenario {
     pub load_point_xz_m: [f64; 2],
     /// Sampling interval of the results, s.
     pub output_interval_s: f64,
-    /// Relative tolerance of the integrator.
-    pub rtol: f64,
-    /// Restart the integrator at every valve switch, as before the switches kept the BDF
-    /// history (`VehicleDae::set_restart_on_continuous_switches`): for back-to-back speed
-    /// comparisons only. Default `false`.
-    pub restart_on_valve_switches: bool,
+    /// Integrator settings (default: rtol 1e-6, 1e-8 on every mechanical unknown).
+    pub solver: SolverSettings,
 }
 
 impl Default for LoadingScenario {
@@ -76,8 +74,7 @@ impl Default for LoadingScenario {
             door_y_m: -1.2,
             load_point_xz_m: [0.0, -0.7],
             output_interval_s: 0.1,
-            rtol: 1e-6,
-            restart_on_valve_switches: false,
+            solver: SolverSettings::uniform(1e-6, 1e-8),
         }
     }
 }
@@ -112,7 +109,6 @@ impl LoadingScenario {
             ("passenger_mass_kg", self.passenger_mass_kg),
             ("standing_area_m2", self.standing_area_m2),
             ("output_interval_s", self.output_interval_s),
-            ("rtol", self.rtol),
         ];
         for (n, v) in pos {
             if !(v.is_finite() && v > 0.0) {
@@ -127,7 +123,7 @@ impl LoadingScenario {
                 self.exit_density_per_m2, self.ingress_density_per_m2
             ));
         }
-        Ok(())
+        self.solver.check()
     }
 }
 
@@ -158,6 +154,8 @@ pub struct LoadingRun {
     pub stats: SolverStats,
     /// Wall time of the integration (equilibrium excluded), s.
     pub wall_time_s: f64,
+    /// End of the run, s.
+    pub t_end_s: f64,
 }
 
 impl LoadingRun {
@@ -177,38 +175,16 @@ impl LoadingRun {
     }
 }
 
-/// Why a loading run failed.
-#[derive(Debug, thiserror::Error)]
-pub enum LoadingError {
-    /// The vehicle or scenario description is invalid.
-    #[error(transparent)]
-    Vehicle(#[from] VehicleError),
-    /// A parameter is out of range.
-    #[error("loading scenario: {0}")]
-    Parameter(String),
-    /// The equilibrium did not converge.
-    #[error(transparent)]
-    Equilibrium(#[from] pneumetro_vehicle::equilibrium::EquilibriumError),
-    /// The integration failed at time `t`.
-    #[error("integration failed at t = {t:.6} s: {message}")]
-    Solver {
-        /// Time reached, s.
-        t: f64,
-        /// Solver message.
-        message: String,
-    },
-}
-
 /// Builds the loading model: the vehicle on fixed wheelsets with the passenger load on the
 /// carbody, and its circuit.
 pub fn loading_dae(
     spec: &VehicleSpec,
     sc: &LoadingScenario,
-) -> Result<VehicleDae<PneumaticSecondary>, LoadingError> {
-    sc.check().map_err(LoadingError::Parameter)?;
+) -> Result<VehicleDae<PneumaticSecondary>, ExperimentError> {
+    sc.check().map_err(ExperimentError::Parameter)?;
     let (mag, y) = sc
         .profile(spec.gravity_m_per_s2)
-        .map_err(LoadingError::Parameter)?;
+        .map_err(ExperimentError::Parameter)?;
     let [x, z] = sc.load_point_xz_m;
     let ext: pneumetro_vehicle::ModelExtension = Arc::new(move |mb| {
         let body = mb
@@ -229,7 +205,8 @@ pub fn loading_dae(
         extensions: vec![ext],
         ..Default::default()
     };
-    let vehicle = Vehicle::build(spec, &opts)?;
+    let spec = sc.solver.apply_to(spec.clone())?;
+    let vehicle = Vehicle::build(&spec, &opts)?;
     let sec = PneumaticSecondary::from_vehicle(
         &vehicle,
         &PneumaticOptions {
@@ -237,7 +214,7 @@ pub fn loading_dae(
         },
     )?;
     let mut dae = VehicleDae::new(vehicle, sec);
-    dae.set_restart_on_continuous_switches(sc.restart_on_valve_switches);
+    dae.set_restart_on_continuous_switches(sc.solver.restart_on_valve_switches);
     Ok(dae)
 }
 
@@ -264,7 +241,10 @@ pub struct LoadingSetup {
     dae: VehicleDae<PneumaticSecondary>,
     scenario: LoadingScenario,
     equilibrium: Equilibrium,
-    channels: Vec<(String, String)>,
+    channels: Channels,
+    /// Channels of the bellows displacements and of the bumpstop forces.
+    z_channels: Vec<Channel>,
+    bumpstop_channels: Vec<Channel>,
     cb_coords: Vec<usize>,
     bumpstop_outputs: Vec<usize>,
     load_output: usize,
@@ -272,24 +252,25 @@ pub struct LoadingSetup {
 
 impl LoadingSetup {
     /// Builds the model and solves its static equilibrium.
-    pub fn new(spec: &VehicleSpec, sc: &LoadingScenario) -> Result<Self, LoadingError> {
+    pub fn new(spec: &VehicleSpec, sc: &LoadingScenario) -> Result<Self, ExperimentError> {
         let dae = loading_dae(spec, sc)?;
         let equilibrium = solve_equilibrium(&dae, &EquilibriumOptions::default())?;
         let vehicle = dae.vehicle();
         let model = &vehicle.model;
-        let mut channels: Vec<(String, String)> = vec![
-            ("load.magnitude_n".into(), "N".into()),
-            ("load.point_y_m".into(), "m".into()),
-        ];
-        for a in &vehicle.air_springs {
-            channels.push((format!("{}.z_m", a.name), "m".into()));
-        }
+        let mut channels = Channels::new();
+        channels.push("load.magnitude_n", "N");
+        channels.push("load.point_y_m", "m");
+        let z_channels: Vec<Channel> = vehicle
+            .air_springs
+            .iter()
+            .map(|a| channels.push(format!("{}.z_m", a.name), "m"))
+            .collect();
         for l in &vehicle.levers {
-            channels.push((format!("{}.lever_m", l.name), "m".into()));
+            channels.push(format!("{}.lever_m", l.name), "m");
         }
         let tree = model.tree();
         let cb = tree.body(tree.id("carbody").ok_or_else(|| {
-            LoadingError::Parameter("the vehicle has no body named `carbody`".into())
+            ExperimentError::Parameter("the vehicle has no body named `carbody`".into())
         })?);
         let cb_coords: Vec<usize> = if cb.nv == 6 {
             vec![cb.v_offset + 2, cb.v_offset + 3]
@@ -297,19 +278,20 @@ impl LoadingSetup {
             Vec::new()
         };
         if !cb_coords.is_empty() {
-            channels.push(("carbody.z_m".into(), "m".into()));
-            channels.push(("carbody.roll_rad".into(), "rad".into()));
+            channels.push("carbody.z_m", "m");
+            channels.push("carbody.roll_rad", "rad");
         }
         let mut bumpstop_outputs = Vec::new();
+        let mut bumpstop_channels = Vec::new();
         for (k, f) in model.forces().iter().enumerate() {
             let names = f.output_names();
             if names.len() == 2 && names[0] == "displacement_m" && names[1] == "force_n" {
                 bumpstop_outputs.push(model.force_offsets(k).2 + 1);
-                channels.push((format!("{}.force_n", f.name()), "N".into()));
+                bumpstop_channels.push(channels.push(format!("{}.force_n", f.name()), "N"));
             }
         }
         for c in dae.secondary().circuit().log_channels() {
-            channels.push((c.name.clone(), c.unit.to_string()));
+            channels.push(c.name.clone(), c.unit);
         }
         let load_output = model
             .force_index("passengers")
@@ -320,6 +302,8 @@ impl LoadingSetup {
             scenario: sc.clone(),
             equilibrium,
             channels,
+            z_channels,
+            bumpstop_channels,
             cb_coords,
             bumpstop_outputs,
             load_output,
@@ -336,8 +320,8 @@ impl LoadingSetup {
         &self.equilibrium
     }
 
-    /// Reported channels: (name with unit suffix, SI unit).
-    pub fn channels(&self) -> &[(String, String)] {
+    /// Reported channels.
+    pub fn channels(&self) -> &Channels {
         &self.channels
     }
 
@@ -348,10 +332,10 @@ impl LoadingSetup {
         ws: &mut <VehicleDae<PneumaticSecondary> as Dae>::Workspace,
         row: &mut Vec<f64>,
         circuit_log: &mut [f64],
-    ) -> Result<(), LoadingError> {
+    ) -> Result<(), ExperimentError> {
         let dae = &self.dae;
         let model = &dae.vehicle().model;
-        dae.ports(t, y, ws).map_err(|e| LoadingError::Solver {
+        dae.ports(t, y, ws).map_err(|e| ExperimentError::Solver {
             t,
             message: e.to_string(),
         })?;
@@ -374,26 +358,24 @@ impl LoadingSetup {
         Ok(())
     }
 
-    /// Integrates the scenario; `on_sample(t, values)` receives every sample (values in the
-    /// order of [`LoadingSetup::channels`]) as soon as it is computed, so a failed run keeps
-    /// what came before the failure. Returns the summary quantities (samples left empty).
-    pub fn run(&self, on_sample: &mut SampleSink<'_>) -> Result<LoadingRun, LoadingError> {
+    /// Integrates the scenario; `sink` receives every sample (values in the order of
+    /// [`LoadingSetup::channels`]) as soon as it is computed, so a failed run keeps what came
+    /// before the failure. Returns the summary quantities (samples left empty).
+    pub fn run(&self, sink: &mut dyn Sink) -> Result<LoadingRun, ExperimentError> {
         let dae = &self.dae;
         let sc = &self.scenario;
         let eq = &self.equilibrium;
-        let vehicle = dae.vehicle();
         let circuit = dae.secondary().circuit();
-        let atol = absolute_tolerances(dae, &eq.y, sc.rtol);
-        let mut opts = SolverOptions::with_tolerances(sc.rtol, Tolerance::PerComponent(atol));
-        opts.max_steps = 10_000_000;
         let fail = |t: f64| {
-            move |e: pneumetro_dae::SolverError| LoadingError::Solver {
+            move |e: pneumetro_dae::SolverError| ExperimentError::Solver {
                 t,
                 message: e.to_string(),
             }
         };
-        let mut solver = start_solver(dae, opts, &eq.y, &eq.yp)
-            .map_err(|message| LoadingError::Solver { t: 0.0, message })?;
+        let mut solver = sc
+            .solver
+            .start(dae, &eq.y, &eq.yp)
+            .map_err(|message| ExperimentError::Solver { t: 0.0, message })?;
         // the load's corners are known times: stop there so that no step straddles a kink
         let corners = [
             sc.ingress_end_s,
@@ -406,11 +388,9 @@ impl LoadingSetup {
         let mut circuit_log = vec![0.0; n_circuit];
         let mut row = Vec::with_capacity(self.channels.len());
         let air = AirColumns::new(circuit, self.channels.len());
-        let nz = vehicle.air_springs.len();
-        let bump0 = 2 + nz + vehicle.levers.len() + self.cb_coords.len();
-        let bump = bump0..bump0 + self.bumpstop_outputs.len();
         self.record(0.0, &eq.y, &mut ws, &mut row, &mut circuit_log)?;
-        on_sample(0.0, &row).map_err(|m| LoadingError::Solver { t: 0.0, message: m })?;
+        sink.sample(0.0, &row)
+            .map_err(|message| ExperimentError::Sink { t: 0.0, message })?;
         let stored0 = air.stored(&row);
         let (mut zmin, mut zmax, mut bump_max) = (f64::INFINITY, f64::NEG_INFINITY, 0.0f64);
         let n_out = (sc.t_end_s / sc.output_interval_s).round() as usize;
@@ -436,19 +416,18 @@ impl LoadingSetup {
             }
             let y = solver.y().to_vec();
             self.record(t_out, &y, &mut ws, &mut row, &mut circuit_log)?;
-            for z in &row[2..2 + nz] {
-                zmin = zmin.min(*z);
-                zmax = zmax.max(*z);
+            for z in self.z_channels.iter().map(|c| c.of(&row)) {
+                zmin = zmin.min(z);
+                zmax = zmax.max(z);
             }
-            for f in &row[bump.clone()] {
+            for f in self.bumpstop_channels.iter().map(|c| c.of(&row)) {
                 bump_max = bump_max.max(f.abs());
             }
-            on_sample(t_out, &row).map_err(|m| LoadingError::Solver {
-                t: t_out,
-                message: m,
-            })?;
+            sink.sample(t_out, &row)
+                .map_err(|message| ExperimentError::Sink { t: t_out, message })?;
         }
         let wall = start.elapsed().as_secs_f64();
+        sink.solver_stats(sc.t_end_s, &solver.stats());
         Ok(LoadingRun {
             air_injected_kg: air.supplied(&row),
             air_exhausted_kg: air.exhausted(&row),
@@ -458,7 +437,8 @@ impl LoadingSetup {
             bumpstop_force_max_n: bump_max,
             stats: solver.stats(),
             wall_time_s: wall,
-            channels: self.channels.iter().map(|c| c.0.clone()).collect(),
+            t_end_s: sc.t_end_s,
+            channels: self.channels.iter().map(|c| c.0.to_string()).collect(),
             times: Vec::new(),
             samples: Vec::new(),
             equilibrium: eq.clone(),
@@ -467,11 +447,14 @@ impl LoadingSetup {
 }
 
 /// Runs the scenario on the vehicle `spec`, keeping every sample.
-pub fn run_loading(spec: &VehicleSpec, sc: &LoadingScenario) -> Result<LoadingRun, LoadingError> {
+pub fn run_loading(
+    spec: &VehicleSpec,
+    sc: &LoadingScenario,
+) -> Result<LoadingRun, ExperimentError> {
     let setup = LoadingSetup::new(spec, sc)?;
     let mut times = Vec::new();
     let mut samples = Vec::new();
-    let mut run = setup.run(&mut |t, row| {
+    let mut run = setup.run(&mut |t: f64, row: &[f64]| {
         times.push(t);
         samples.push(row.to_vec());
         Ok(())
