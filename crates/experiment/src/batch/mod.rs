@@ -15,7 +15,8 @@ pub use file::{BatchFile, Combine, GroupSpec, ReferenceSpec, ScenarioFile};
 pub use plan::{BatchPlan, CliValue, PlanError, Reference, load_batch, plan_batch, plan_single};
 pub use progress::{Progress, ProgressMode};
 pub use run_dir::{
-    CONFIG_FILE, DONE_FILE, RunRecord, STATUS_FILE, SUMMARY_FILE, execute_into, verify,
+    CONFIG_FILE, DONE_FILE, RunBody, RunRecord, STATUS_FILE, SUMMARY_FILE, execute_into,
+    execute_with, verify,
 };
 pub use shard::Shard;
 pub use table::{BatchRow, BatchTable, Merged, merge, table_files};

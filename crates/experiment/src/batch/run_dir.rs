@@ -88,11 +88,36 @@ pub fn temp_prefix(name: &str) -> String {
     format!(".tmp-{name}-")
 }
 
-/// Runs `run` and leaves its complete directory at `final_dir` (replacing what was there).
+/// Runs `run` with the scenario the registry holds under its name and leaves its complete
+/// directory at `final_dir` (replacing what was there).
 pub fn execute_into(
     registry: &Registry,
     run: &ResolvedRun,
     final_dir: &Path,
+) -> Result<RunRecord, OutputError> {
+    execute_with(
+        run,
+        final_dir,
+        &|run, out| match registry.get(&run.scenario) {
+            Some(s) => s.run(run, out),
+            None => Err(RunError::NotAvailable(format!(
+                "scenario `{}` is not registered in this build",
+                run.scenario
+            ))),
+        },
+    )
+}
+
+/// How a run fills its directory: the scenario's files and its summary.
+pub type RunBody<'a> = dyn Fn(&ResolvedRun, &OutputDir) -> Result<Summary, RunError> + Sync + 'a;
+
+/// Runs `body` for `run` in a temporary directory — `config.json` first, then the body's
+/// files, `summary.json`, `status.json` and `done.json` — and renames it to `final_dir`
+/// (replacing what was there). A panic of the body is recorded as a failure.
+pub fn execute_with(
+    run: &ResolvedRun,
+    final_dir: &Path,
+    body: &RunBody<'_>,
 ) -> Result<RunRecord, OutputError> {
     let parent = final_dir.parent().unwrap_or(Path::new("."));
     std::fs::create_dir_all(parent).map_err(io(parent))?;
@@ -111,7 +136,7 @@ pub fn execute_into(
     }
     std::fs::create_dir_all(&temp).map_err(io(&temp))?;
     let start = Instant::now();
-    let record = execute_in(registry, run, &temp, start);
+    let record = execute_in(body, run, &temp, start);
     let record = match record {
         Ok(r) => r,
         Err(e) => {
@@ -127,24 +152,18 @@ pub fn execute_into(
 }
 
 fn execute_in(
-    registry: &Registry,
+    body: &RunBody<'_>,
     run: &ResolvedRun,
     dir: &Path,
     start: Instant,
 ) -> Result<RunRecord, OutputError> {
     run.config_value().write_file(&dir.join(CONFIG_FILE))?;
     let out = OutputDir::new(dir);
-    let result = match registry.get(&run.scenario) {
-        Some(s) => match catch_unwind(AssertUnwindSafe(|| s.run(run, &out))) {
-            Ok(r) => r,
-            Err(payload) => Err(RunError::failed(format!(
-                "the scenario panicked: {}",
-                panic_message(payload.as_ref())
-            ))),
-        },
-        None => Err(RunError::NotAvailable(format!(
-            "scenario `{}` is not registered in this build",
-            run.scenario
+    let result = match catch_unwind(AssertUnwindSafe(|| body(run, &out))) {
+        Ok(r) => r,
+        Err(payload) => Err(RunError::failed(format!(
+            "the scenario panicked: {}",
+            panic_message(payload.as_ref())
         ))),
     };
     let bad_input = matches!(result, Err(RunError::Input(_)));

@@ -13,7 +13,7 @@ use pneumetro_output::Summary;
 /// use pneumetro_experiment::contract::{Experiment, Parameters, VehicleInput};
 /// use pneumetro_experiment::experiments::dqq::{Dqq, DqqParams};
 ///
-/// let car = VehicleInput::from_file("../../vehicles/metro_reference.toml").unwrap();
+/// let car = VehicleInput::load("../../vehicles/metro_reference.toml").unwrap();
 /// let mut params = DqqParams::default();
 /// params.set("t_end_s", 1.0).unwrap().set("valves", "none").unwrap();
 /// let run = Dqq.run(&car, &params).unwrap();
@@ -58,6 +58,20 @@ pub trait Experiment: Send + Sync + 'static {
         let mut recording = Recording::new(prepared.channels().clone());
         let outcome = prepared.run(&mut recording)?;
         Ok(Run { outcome, recording })
+    }
+
+    /// Prepares and runs into the run directory `dir`, writing what `pneumetro run` writes
+    /// (see [`crate::runner::write_to`]); returns the status and summary of the run.
+    fn write_to(
+        &self,
+        input: &Self::Input,
+        params: &Self::Params,
+        dir: &std::path::Path,
+    ) -> Result<crate::batch::RunRecord, pneumetro_output::OutputError>
+    where
+        Self: Sized,
+    {
+        crate::runner::write_to(self, input, params, dir)
     }
 }
 
@@ -162,5 +176,11 @@ failure_from!(
 impl<O> std::fmt::Display for Failure<O> {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
         self.error.fmt(f)
+    }
+}
+
+impl<O: std::fmt::Debug> std::error::Error for Failure<O> {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        Some(&self.error)
     }
 }

@@ -21,8 +21,8 @@ pub enum InputKind {
 pub trait ExperimentInput: Sized + Send + Sync {
     /// Which file it is.
     const KIND: InputKind;
-    /// Loads it from `file` (always `Some` unless [`ExperimentInput::KIND`] is `None`).
-    fn load(file: Option<&InputFile>) -> Result<Self, InputError>;
+    /// Reads it from `file` (always `Some` unless [`ExperimentInput::KIND`] is `None`).
+    fn read(file: Option<&InputFile>) -> Result<Self, InputError>;
     /// The file it was read from, with its digest.
     fn file(&self) -> Option<&InputFile>;
 }
@@ -48,15 +48,15 @@ pub struct VehicleInput {
 
 impl VehicleInput {
     /// Reads the vehicle file at `path`.
-    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, InputError> {
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, InputError> {
         let file = input_file(path.as_ref(), "vehicle", None)?;
-        Self::load(Some(&file))
+        <Self as ExperimentInput>::read(Some(&file))
     }
 }
 
 impl ExperimentInput for VehicleInput {
     const KIND: InputKind = InputKind::Vehicle;
-    fn load(file: Option<&InputFile>) -> Result<Self, InputError> {
+    fn read(file: Option<&InputFile>) -> Result<Self, InputError> {
         let file = required(file, "vehicle")?;
         let spec = VehicleSpec::from_file(&file.path)
             .map_err(|e| InputError::invalid(None, "vehicle", e.to_string()))?;
@@ -78,15 +78,15 @@ pub struct RigInput {
 
 impl RigInput {
     /// Reads the rig file at `path`.
-    pub fn from_file(path: impl AsRef<Path>) -> Result<Self, InputError> {
+    pub fn load(path: impl AsRef<Path>) -> Result<Self, InputError> {
         let file = input_file(path.as_ref(), "rig", None)?;
-        Self::load(Some(&file))
+        <Self as ExperimentInput>::read(Some(&file))
     }
 }
 
 impl ExperimentInput for RigInput {
     const KIND: InputKind = InputKind::Rig;
-    fn load(file: Option<&InputFile>) -> Result<Self, InputError> {
+    fn read(file: Option<&InputFile>) -> Result<Self, InputError> {
         let file = required(file, "rig")?;
         let spec = RigSpec::from_file(&file.path)
             .map_err(|e| InputError::invalid(None, "rig", e.to_string()))?;
@@ -103,7 +103,7 @@ pub struct NoInput;
 
 impl ExperimentInput for NoInput {
     const KIND: InputKind = InputKind::None;
-    fn load(_: Option<&InputFile>) -> Result<Self, InputError> {
+    fn read(_: Option<&InputFile>) -> Result<Self, InputError> {
         Ok(NoInput)
     }
     fn file(&self) -> Option<&InputFile> {

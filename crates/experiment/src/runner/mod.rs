@@ -10,12 +10,14 @@ mod files;
 pub use artefacts::write_artefacts;
 pub use files::RunFiles;
 
+use crate::batch::{RunRecord, execute_with};
 use crate::contract::{Experiment, ExperimentInput, Outcome, Parameters, Prepared};
 use crate::error::RunError;
 use crate::params::ParameterSpec;
 use crate::registry::{ScenarioRunner, VehicleUse};
 use crate::run::{OutputDir, ResolvedRun};
-use pneumetro_output::{SolverTotals, Summary};
+use pneumetro_output::{OutputError, SolverTotals, Summary};
+use std::path::Path;
 
 /// Topic under which the log groups an experiment's channels.
 pub const LOG_TOPIC: &str = "/car";
@@ -64,6 +66,21 @@ pub fn write_run<E: Experiment>(
     }
 }
 
+/// Runs `experiment` into the run directory `dir` with the files `pneumetro run` writes
+/// (`config.json`, the experiment's files, `summary.json`, `status.json`, `done.json`; the
+/// directory is replaced), under the configuration hash the command line gives the same run.
+pub fn write_to<E: Experiment>(
+    experiment: &E,
+    input: &E::Input,
+    params: &E::Params,
+    dir: &Path,
+) -> Result<RunRecord, OutputError> {
+    let run = ResolvedRun::new(0, "", E::NAME, input.file().cloned(), params.values());
+    execute_with(&run, dir, &|run, out| {
+        write_run(experiment, input, params, run, out)
+    })
+}
+
 /// An [`Experiment`] as the registry and the batch runner see it: parameters by name, input
 /// by file.
 pub struct Registered<E>(pub E);
@@ -85,7 +102,7 @@ impl<E: Experiment> ScenarioRunner for Registered<E> {
         E::Params::specs()
     }
     fn run(&self, run: &ResolvedRun, out: &OutputDir) -> Result<Summary, RunError> {
-        let input = E::Input::load(run.vehicle.as_ref())?;
+        let input = E::Input::read(run.vehicle.as_ref())?;
         let params = E::Params::from_values(&run.parameters)?;
         write_run(&self.0, &input, &params, run, out)
     }
