@@ -6,7 +6,7 @@
 //! deviation of ΔQ/Q (over wheels and samples), carbody roll angle, bellows pressure and air
 //! injected, and the wall time of the integration on one core.
 //!
-//! Run with `cargo bench -p pneumetro-vehicle --bench cosim`.
+//! Run with `cargo bench -p pneumetro-experiment --bench cosim`.
 
 use pneumetro_experiment::experiments::cosim_study::{CosimStudy, StudyRun, deviation};
 use pneumetro_experiment::experiments::dqq::standing_car::DqqScenario;

@@ -1,6 +1,6 @@
 //! Benchmark of the loading/unloading scenario (thesis §4.2.3, 180 s simulated) on one core:
 //! simulated seconds per wall second and residual evaluations per step, for each h_eq of
-//! Table 4.4. Run with `cargo bench -p pneumetro-vehicle --bench loading`.
+//! Table 4.4. Run with `cargo bench -p pneumetro-experiment --bench loading`.
 
 use pneumetro_experiment::experiments::loading::passenger_load::{LoadingScenario, run_loading};
 use pneumetro_vehicle::VehicleSpec;

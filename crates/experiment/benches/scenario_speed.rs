@@ -233,7 +233,7 @@
 //! dqq all valves 110.1/113.1/137.3/118.7× → 196.3/197.8/181.2/183.8× (×1.32–1.78), the
 //! default study with 2 jobs 37.7 → 23.3 s (the contact tables built once per process).
 
-//! `cargo bench -p pneumetro-vehicle --bench scenario_speed` runs everything (a few minutes);
+//! `cargo bench -p pneumetro-experiment --bench scenario_speed` runs everything (a few minutes);
 //! name parts to run only those: `-- dqq leak loading curve comfort` (`comfort` also runs
 //! 10 m/s, `comfort10` only that), and add `baseline` to run loading, curve and comfort first
 //! with a restart at every valve switch, and dqq and leak first with 4 Newton iterations per

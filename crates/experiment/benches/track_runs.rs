@@ -4,7 +4,7 @@
 //! 20 m/s. Prints the roll angles, the air injected, the ISO 2631-1 weighted r.m.s. floor
 //! accelerations and the real-time factor of each run.
 //!
-//! `cargo bench -p pneumetro-vehicle --bench track_runs` runs everything (several minutes);
+//! `cargo bench -p pneumetro-experiment --bench track_runs` runs everything (several minutes);
 //! `-- curve` or `-- comfort` runs one part, `-- quick` one curve and one 20 m/s comfort run; `t_end=SECONDS` shortens every run.
 
 use pneumetro_comfort::Weighting;

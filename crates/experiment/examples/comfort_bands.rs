@@ -5,7 +5,7 @@
 //! carbody bounce ((front + rear)/2) and pitch ((front − rear)/2) at the bogie sensors.
 //!
 //! ```sh
-//! cargo run --release -p pneumetro-vehicle --example comfort_bands -- \
+//! cargo run --release -p pneumetro-experiment --example comfort_bands -- \
 //!     [vehicle=vehicles/metro_reference.toml] [speed=20] [duration=100] \
 //!     [spectrum=ore_b176_low] [lambda_min=1] [lambda_max=120] [components=vertical,cross_level] \
 //!     [scale=1] [seed=N] [irr.FIELD=TOML_VALUE …] [shape=cycles]

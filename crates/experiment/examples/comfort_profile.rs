@@ -3,7 +3,7 @@
 //! fingerprint of every floor sample: a short case to profile the running car's residual with
 //! callgrind or perf, and to check that a speed change leaves the results bit for bit alone.
 //!
-//! `cargo run --release -p pneumetro-vehicle --example comfort_profile -- [duration_s] [speed_m_per_s]`
+//! `cargo run --release -p pneumetro-experiment --example comfort_profile -- [duration_s] [speed_m_per_s]`
 //! (defaults 15 s after the 5 s warm-up, 20 m/s).
 
 use pneumetro_experiment::experiments::comfort::floor_sensors::{ComfortRunScenario, run_comfort};

@@ -4,7 +4,7 @@
 //! air exhausted, the roll angle, the carbody lateral offset and each bellows+tank pressure
 //! change between the start and the end of the arc, the quantities behind the air.
 //!
-//! `cargo run --release -p pneumetro-vehicle --example curve_air -- [VEHICLE.toml] [T_END_S]
+//! `cargo run --release -p pneumetro-experiment --example curve_air -- [VEHICLE.toml] [T_END_S]
 //! [H_EQ,H_EQ,...] [valves|no_valves]`
 //!
 //! `T_END_S` (default 53 s) beyond about 60 s runs through the exit transition and the final

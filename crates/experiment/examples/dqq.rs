@@ -1,7 +1,7 @@
 //! ΔQ/Q twist test (thesis §4.3.4) on a vehicle file with all valves and without valves:
 //! prints the largest |ΔQ/Q| of each wheel, the air accounting and the real-time factor.
 //!
-//! `cargo run --release -p pneumetro-vehicle --example dqq -- [VEHICLE.toml] [T_END_S] [RTOL]`
+//! `cargo run --release -p pneumetro-experiment --example dqq -- [VEHICLE.toml] [T_END_S] [RTOL]`
 
 use pneumetro_experiment::experiments::dqq::standing_car::{
     DqqScenario, DqqSetup, EN14363_DQQ_LIMIT,

@@ -2,7 +2,7 @@
 //! valve set, relative tolerance and √Δp regularisation of the orifice laws, printing the
 //! real-time factor, ΔQ/Q max, the air balance and the solver counters.
 //!
-//! `cargo run --release -p pneumetro-vehicle --example dqq_solver_study -- VEHICLE.toml VALVES RTOL [DP_SMALL_PA|-] [T_END_S] [ATOL_MECHANICS] [BOGIE_RATE_FACTOR] [WHEELSET_RATE_FACTOR] [MAX_NEWTON_ITERS]`
+//! `cargo run --release -p pneumetro-experiment --example dqq_solver_study -- VEHICLE.toml VALVES RTOL [DP_SMALL_PA|-] [T_END_S] [ATOL_MECHANICS] [BOGIE_RATE_FACTOR] [WHEELSET_RATE_FACTOR] [MAX_NEWTON_ITERS]`
 //! with VALVES one of `all`, `no_safety`, `none`; DP_SMALL_PA sets the circuit's
 //! `options.dp_small_pa` for the run (`-` or absent: the scenario's default), ATOL_MECHANICS the absolute
 //! tolerance of the mechanical coordinates and velocities (default: the scenario's),

@@ -2,7 +2,7 @@
 //! ΔQ/Q, lever displacements, chamber pressures, valve flows and valve states to a CSV and
 //! prints, per lever, its mean and peak-to-peak over the last 20 s and the valve switches.
 //!
-//! `cargo run --release -p pneumetro-vehicle --example dqq_valves -- VEHICLE.toml VALVES T_END_S OUT.csv`
+//! `cargo run --release -p pneumetro-experiment --example dqq_valves -- VEHICLE.toml VALVES T_END_S OUT.csv`
 //! with VALVES one of `all`, `no_safety`, `none`.
 
 use pneumetro_experiment::experiments::dqq::standing_car::{DqqScenario, run_dqq};

@@ -5,7 +5,7 @@
 //!
 //! `~` after the peak to peak marks a sustained oscillation.
 //!
-//! `cargo run --release -p pneumetro-vehicle --example leak -- [VEHICLE.toml] [T_END_S] [C | valve_stuck_admission | deflated_bellows ...]`
+//! `cargo run --release -p pneumetro-experiment --example leak -- [VEHICLE.toml] [T_END_S] [C | valve_stuck_admission | deflated_bellows ...]`
 
 use pneumetro_experiment::contract::Choice;
 use pneumetro_experiment::experiments::leak::failure_cases::{

@@ -3,7 +3,7 @@
 //! ISO 2631-1 Wk-weighted r.m.s. of the vertical floor acceleration (crates/comfort).
 //!
 //! To keep the test short the evaluated duration is 20 s instead of the thesis's 100 s (after
-//! the 5 s warm-up); the full runs are `cargo bench -p pneumetro-vehicle --bench track_runs --
+//! the 5 s warm-up); the full runs are `cargo bench -p pneumetro-experiment --bench track_runs --
 //! comfort` and `pneumetro run comfort`.
 
 use pneumetro_comfort::Weighting;
@@ -82,7 +82,7 @@ fn weighted_floor_accelerations_are_of_the_thesis_order_and_grow_with_speed() {
     // not state its track spectrum; ORE B176 low, the smoothest ORE level, gives values 3.9
     // (10 m/s) and 2.8 (20 m/s) times lower over 100 s (ORE B176 high gives 1.5 and 1.7 times
     // the low level, FRA class 6 1.4 and 1.5 times, FRA 5 3.2 and 4.3 times: no level matches
-    // both speeds, `cargo run --release -p pneumetro-vehicle --example comfort_bands`), so the
+    // both speeds, `cargo run --release -p pneumetro-experiment --example comfort_bands`), so the
     // check is the order of magnitude — within a factor 4 of Table 4.5 at the same speed — and
     // the growth with speed of Table 4.5.
     let slow = weighted_rms(10.0, 20.0);

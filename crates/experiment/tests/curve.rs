@@ -3,7 +3,7 @@
 //!
 //! To keep the test short the track is the thesis curve with a shorter arc (150 m instead of
 //! 470 m: 15 s in the arc instead of 47 s) and shorter straights; the full thesis track runs in
-//! `cargo bench -p pneumetro-vehicle --bench track_runs -- curve`.
+//! `cargo bench -p pneumetro-experiment --bench track_runs -- curve`.
 
 use pneumetro_experiment::experiments::curve::curve_metrics::{
     CurveScenario, CurveSummary, run_curve,
