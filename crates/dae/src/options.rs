@@ -140,9 +140,7 @@ pub struct SolverOptions {
     /// With `reuse_model_jacobian`, a Newton failure with a matrix built for an earlier c_j is
     /// first retried with the stored parts re-combined at the current c_j, and only then
     /// (if it fails again) with a new model Jacobian (IDA retries once, with a new Jacobian).
-    /// Off by default (with it, Robertson at rtol 1e-10 ends with 7.98 correct digits, below
-    /// the 8 its test asks for); on the standing car it saves 14 % of the residual
-    /// evaluations (ΔQ/Q all valves: 25 300 → 21 800, most of them finite-difference columns).
+    /// Off by default; the vehicle runs switch it on (docs/performance.md#solver-settings).
     pub recombine_before_new_jacobian: bool,
     /// With `reuse_model_jacobian`, keep the stored dF/dy, dF/dy' across an event restart
     /// (they are re-evaluated as usual when Newton fails with them or they grow old). For

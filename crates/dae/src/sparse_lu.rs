@@ -6,9 +6,8 @@
 //! Up to [`SIMPLICIAL_MAX_DIM`] unknowns the factorisation is faer's simplicial
 //! (left-looking, partial pivoting) LU, whose factors are copied into [`TriangularFactors`]
 //! for the solves; larger patterns use faer's own choice (supernodal when the elimination
-//! is dense enough) and its solve. On the running car (n = 128, 2376 non-zeros, 14.5 % full)
-//! faer's automatic choice is the simplicial LU; forcing the supernodal one made the solves
-//! slower (comfort 10 m/s, same core: 0.29 → 0.40 s in 52 200 solves).
+//! is dense enough) and its solve (docs/performance.md#linear-solves has the measurements on the
+//! running car).
 
 use faer::dyn_stack::{MemBuffer, MemStack, StackReq};
 use faer::sparse::linalg::lu::simplicial::{

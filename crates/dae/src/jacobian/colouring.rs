@@ -18,22 +18,6 @@
 //! largest-first already reaches the densest-row bound it is optimal and the others are
 //! skipped.
 //!
-//! On the reference car (`vehicles/metro_reference.toml`) every ordering reaches the
-//! densest-row bound, so the kept colouring is the largest-first one, the same groups as
-//! before bit for bit: standing car with all valves (ΔQ/Q scenario) n 128, nnz 2376, densest
-//! row 50, largest column-intersection degree 111: largest-first, smallest-last, incidence
-//! degree and DSATUR all 50 colours; without valves n 116, nnz 2180, all four 50; running
-//! car (comfort 20 and 10 m/s) the same 128 × 128 pattern, all four 50. The 100
-//! finite-difference residuals per Jacobian of those runs (ΔQ/Q all valves 67 Jacobians,
-//! 6700 FD residuals) are two coloured passes of 50 colours, one for dF/dy and one for dF/dy'
-//! (`JacobianEngine::split_matrices`). Values of dF/dy' measured in those runs: only 160–182
-//! of the 2376 entries are non-zero and they need 3 colours (dF/dy alone: 1555–1966
-//! non-zeros, 46–48 colours), so colouring the dF/dy' pass on its own pattern would take
-//! ≈ 53 instead of 100 residuals per Jacobian; that needs the model to declare the y'
-//! pattern. Counters, results and callgrind Ir of the ΔQ/Q runs are unchanged (integration
-//! 4 184 951 010 → 4 186 254 175 Ir for all valves + no valves, the colouring itself
-//! 1.8 → 3.1 M Ir). On random patterns (test below) the other orderings need fewer colours
-//! than largest-first on 38 of 60.
 
 use crate::Pattern;
 use std::cmp::Reverse;
