@@ -19,7 +19,7 @@
 
 use serde::Deserialize;
 
-use super::build::Ctx;
+use super::compile::Ctx;
 use super::spec::{ChamberKind, ChamberSpec, CircuitSpec, CylinderSide, HeatTransferSpec};
 use crate::error::BuildError;
 

@@ -46,7 +46,7 @@
 //!   [`Circuit::air_exhausted_kg`] close the air balance (stored − stored₀ = supplied −
 //!   exhausted to round-off).
 
-pub(crate) mod build;
+pub(crate) mod compile;
 pub mod double_acting;
 mod eval;
 mod log;

@@ -13,7 +13,7 @@ use super::line::HydraulicLine;
 use super::network::*;
 use super::oil_chamber::OilChamber;
 use super::spec::HydraulicSpec;
-use crate::circuit::build::Ctx;
+use crate::circuit::compile::Ctx;
 use crate::circuit::spec::CylinderSide;
 use crate::error::BuildError;
 use crate::gas::Ambient;

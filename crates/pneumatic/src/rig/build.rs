@@ -2,7 +2,7 @@
 //! system: a circuit (models 3–5, Fanno, discretised) or a reference mechanical model (1, 2).
 
 use crate::circuit::Circuit;
-use crate::circuit::build::{Ctx, loss_budget};
+use crate::circuit::compile::{Ctx, loss_budget};
 use crate::circuit::spec::*;
 use crate::error::BuildError;
 use crate::flow::enthalpy::EntryTemperature;
