@@ -13,7 +13,7 @@ use super::line::HydraulicLine;
 use super::network::*;
 use super::oil_chamber::OilChamber;
 use super::spec::HydraulicSpec;
-use crate::circuit::compile::Ctx;
+use crate::circuit::compile::{Ctx, PressureFields};
 use crate::circuit::spec::CylinderSide;
 use crate::error::BuildError;
 use crate::gas::Ambient;
@@ -36,27 +36,18 @@ pub(crate) fn compile(
     first: usize,
 ) -> Result<HydraulicNetwork, BuildError> {
     let h = "hydraulic";
-    let fill = match (spec.fill_pressure_pa, spec.fill_gauge_pressure_pa) {
-        (Some(_), Some(_)) => {
-            return Err(ctx.conflict(h, "`fill_pressure_pa` and `fill_gauge_pressure_pa`"));
-        }
-        (Some(p), None) => ctx.positive(h, "fill_pressure_pa", p)?,
-        (None, Some(g)) => {
-            ctx.check(
-                h,
-                "fill_gauge_pressure_pa",
-                g,
-                g + ambient.pressure_pa > 0.0,
-                "> −p_a (absolute pressure > 0)",
-            )? + ambient.pressure_pa
-        }
-        (None, None) => {
-            return Err(ctx.missing(
-                h,
-                "fill_gauge_pressure_pa",
-                "(or `fill_pressure_pa`): the oil pressure of every node at z = 0 (p0 of thesis Table 4.6)",
-            ));
-        }
+    let fields = PressureFields {
+        absolute: spec.fill_pressure_pa,
+        gauge: spec.fill_gauge_pressure_pa,
+        abs_field: "fill_pressure_pa",
+        gauge_field: "fill_gauge_pressure_pa",
+    };
+    let Some(fill) = ctx.pressure(h, fields, ambient.pressure_pa)? else {
+        return Err(ctx.missing(
+            h,
+            "fill_gauge_pressure_pa",
+            "(or `fill_pressure_pa`): the oil pressure of every node at z = 0 (p0 of thesis Table 4.6)",
+        ));
     };
     let fl = &spec.fluid;
     let rho = ctx.check(

@@ -5,8 +5,19 @@ use crate::error::BuildError;
 use crate::table::{MonotoneCubic, TableShapeError};
 
 /// Validation context: the file name and helpers that build errors naming it.
+#[derive(Clone, Copy)]
 pub(crate) struct Ctx<'a> {
     pub(crate) file: &'a str,
+}
+
+/// A pressure given as absolute or gauge, with the names of the two fields.
+pub(crate) struct PressureFields<'a> {
+    /// Absolute pressure [Pa].
+    pub(crate) absolute: Option<f64>,
+    /// Gauge pressure [Pa].
+    pub(crate) gauge: Option<f64>,
+    pub(crate) abs_field: &'a str,
+    pub(crate) gauge_field: &'a str,
 }
 
 impl Ctx<'_> {
@@ -90,6 +101,48 @@ impl Ctx<'_> {
         context: &str,
     ) -> Result<f64, BuildError> {
         v.ok_or_else(|| self.missing(c, field, context))
+    }
+    /// A field that must be given (`context` says when) and be > 0.
+    pub(crate) fn required_positive(
+        &self,
+        c: &str,
+        field: &str,
+        v: Option<f64>,
+        context: &str,
+    ) -> Result<f64, BuildError> {
+        self.positive(c, field, self.required(c, field, v, context)?)
+    }
+
+    /// An absolute pressure [Pa] given either as absolute (> 0) or as gauge (> −p_a), the two
+    /// excluding each other; `None` when neither is given. `ambient_pa` is p_a.
+    pub(crate) fn pressure(
+        &self,
+        c: &str,
+        f: PressureFields,
+        ambient_pa: f64,
+    ) -> Result<Option<f64>, BuildError> {
+        let PressureFields {
+            absolute,
+            gauge,
+            abs_field,
+            gauge_field,
+        } = f;
+        Ok(match (absolute, gauge) {
+            (Some(_), Some(_)) => {
+                return Err(self.conflict(c, &format!("`{abs_field}` and `{gauge_field}`")));
+            }
+            (Some(p), None) => Some(self.positive(c, abs_field, p)?),
+            (None, Some(g)) => Some(
+                self.check(
+                    c,
+                    gauge_field,
+                    g,
+                    g + ambient_pa > 0.0,
+                    "> −p_a (absolute pressure > 0)",
+                )? + ambient_pa,
+            ),
+            (None, None) => None,
+        })
     }
 
     pub(crate) fn table_shape(

@@ -21,7 +21,7 @@ use crate::table::MonotoneCubic;
 
 mod ctx;
 
-pub(crate) use ctx::Ctx;
+pub(crate) use ctx::{Ctx, PressureFields};
 
 /// Element before unknowns are allocated.
 struct Draft {
@@ -230,6 +230,50 @@ fn heat_from(
     })
 }
 
+/// The fields of one bellows characteristic y(z): a table, or a nominal value with a gradient
+/// (the linear law); the table excludes the two others.
+struct Characteristic<'s> {
+    /// What the tabulated values are, in errors ("volume", "area").
+    values: &'s str,
+    table: Option<&'s ZTableSpec>,
+    table_field: &'s str,
+    nominal_given: bool,
+    nominal_field: &'s str,
+    gradient_given: bool,
+    gradient_field: &'s str,
+}
+
+/// The table of characteristic `k` (every value > 0), `None` when it is linear.
+fn tabulated(ctx: &Ctx, c: &str, k: Characteristic) -> Result<Option<MonotoneCubic>, BuildError> {
+    let Some(t) = k.table else {
+        return Ok(None);
+    };
+    if k.nominal_given {
+        return Err(ctx.conflict(c, &format!("`{}` and `{}`", k.nominal_field, k.table_field)));
+    }
+    if k.gradient_given {
+        return Err(ctx.conflict(
+            c,
+            &format!("`{}` and `{}`", k.gradient_field, k.table_field),
+        ));
+    }
+    for (i, v) in t.values.iter().enumerate() {
+        if !is_positive(*v) {
+            return Err(ctx.table(
+                c,
+                k.table_field,
+                format!("{} {i} = {v} must be > 0", k.values),
+            ));
+        }
+    }
+    Ok(Some(ctx.table_shape(
+        c,
+        k.table_field,
+        &t.z_m,
+        &t.values,
+    )?))
+}
+
 fn geometry_from(ctx: &Ctx, s: &ChamberSpec) -> Result<ChamberGeometry, BuildError> {
     let c = s.name.as_str();
     let reject = |field: &str, v: bool| -> Result<(), BuildError> {
@@ -248,36 +292,34 @@ fn geometry_from(ctx: &Ctx, s: &ChamberSpec) -> Result<ChamberGeometry, BuildErr
             reject("effective_area_m2", s.effective_area_m2.is_some())?;
             reject("volume_table", s.volume_table.is_some())?;
             reject("piston_area_m2", s.piston_area_m2.is_some())?;
-            let v = ctx.required(c, "volume_m3", s.volume_m3, "for a tank (its volume, m³)")?;
             Ok(ChamberGeometry::Rigid {
-                volume_m3: ctx.positive(c, "volume_m3", v)?,
+                volume_m3: ctx.required_positive(
+                    c,
+                    "volume_m3",
+                    s.volume_m3,
+                    "for a tank (its volume, m³)",
+                )?,
             })
         }
         ChamberKind::Bellows => {
             reject("piston_area_m2", s.piston_area_m2.is_some())?;
             reject("side", s.side.is_some())?;
-            let volume = match (&s.volume_table, s.volume_m3) {
-                (Some(_), Some(_)) => return Err(ctx.conflict(c, "`volume_m3` and `volume_table`")),
-                (Some(t), None) => {
-                    if s.volume_gradient_m2.is_some() {
-                        return Err(ctx.conflict(c, "`volume_gradient_m2` and `volume_table`"));
-                    }
-                    for (i, v) in t.values.iter().enumerate() {
-                        if !is_positive(*v) {
-                            return Err(ctx.table(
-                                c,
-                                "volume_table",
-                                format!("volume {i} = {v} must be > 0"),
-                            ));
-                        }
-                    }
-                    VolumeLaw::Table(ctx.table_shape(c, "volume_table", &t.z_m, &t.values)?)
-                }
-                (None, v) => {
+            let volume = Characteristic {
+                values: "volume",
+                table: s.volume_table.as_ref(),
+                table_field: "volume_table",
+                nominal_given: s.volume_m3.is_some(),
+                nominal_field: "volume_m3",
+                gradient_given: s.volume_gradient_m2.is_some(),
+                gradient_field: "volume_gradient_m2",
+            };
+            let volume = match tabulated(ctx, c, volume)? {
+                Some(t) => VolumeLaw::Table(t),
+                None => {
                     let v = ctx.required(
                         c,
                         "volume_m3",
-                        v,
+                        s.volume_m3,
                         "for a bellows (nominal volume V_b0, m³, Eq. 2.1)",
                     )?;
                     let g = ctx.required(
@@ -292,33 +334,22 @@ fn geometry_from(ctx: &Ctx, s: &ChamberSpec) -> Result<ChamberGeometry, BuildErr
                     }
                 }
             };
-            let area = match (&s.effective_area_table, s.effective_area_m2) {
-                (Some(_), Some(_)) => {
-                    return Err(ctx.conflict(c, "`effective_area_m2` and `effective_area_table`"));
-                }
-                (Some(t), None) => {
-                    if s.effective_area_gradient_m.is_some() {
-                        return Err(ctx.conflict(
-                            c,
-                            "`effective_area_gradient_m` and `effective_area_table`",
-                        ));
-                    }
-                    for (i, v) in t.values.iter().enumerate() {
-                        if !is_positive(*v) {
-                            return Err(ctx.table(
-                                c,
-                                "effective_area_table",
-                                format!("area {i} = {v} must be > 0"),
-                            ));
-                        }
-                    }
-                    AreaLaw::Table(ctx.table_shape(c, "effective_area_table", &t.z_m, &t.values)?)
-                }
-                (None, a) => {
+            let area = Characteristic {
+                values: "area",
+                table: s.effective_area_table.as_ref(),
+                table_field: "effective_area_table",
+                nominal_given: s.effective_area_m2.is_some(),
+                nominal_field: "effective_area_m2",
+                gradient_given: s.effective_area_gradient_m.is_some(),
+                gradient_field: "effective_area_gradient_m",
+            };
+            let area = match tabulated(ctx, c, area)? {
+                Some(t) => AreaLaw::Table(t),
+                None => {
                     let a = ctx.required(
                         c,
                         "effective_area_m2",
-                        a,
+                        s.effective_area_m2,
                         "for a bellows (A_e0, m², Eq. 2.3)",
                     )?;
                     let g = s.effective_area_gradient_m.unwrap_or(0.0);
@@ -340,13 +371,12 @@ fn geometry_from(ctx: &Ctx, s: &ChamberSpec) -> Result<ChamberGeometry, BuildErr
                 s.volume_m3,
                 "for a cylinder chamber (volume at zero stroke, m³)",
             )?;
-            let a = ctx.required(
+            let a = ctx.required_positive(
                 c,
                 "piston_area_m2",
                 s.piston_area_m2,
                 "for a cylinder chamber (m²)",
             )?;
-            let a = ctx.positive(c, "piston_area_m2", a)?;
             let sign = match s.side {
                 Some(CylinderSide::Cap) => 1.0,
                 Some(CylinderSide::Rod) => -1.0,
@@ -370,46 +400,6 @@ fn geometry_from(ctx: &Ctx, s: &ChamberSpec) -> Result<ChamberGeometry, BuildErr
             })
         }
     }
-}
-
-/// A pressure given as absolute or gauge, with the names of the two fields.
-struct PressureFields<'a> {
-    absolute: Option<f64>,
-    gauge: Option<f64>,
-    abs_field: &'a str,
-    gauge_field: &'a str,
-}
-
-fn initial_pressure(
-    ctx: &Ctx,
-    c: &str,
-    f: PressureFields,
-    fallback: f64,
-    ambient: f64,
-) -> Result<f64, BuildError> {
-    let PressureFields {
-        absolute,
-        gauge,
-        abs_field,
-        gauge_field,
-    } = f;
-    let p = match (absolute, gauge) {
-        (Some(_), Some(_)) => {
-            return Err(ctx.conflict(c, &format!("`{abs_field}` and `{gauge_field}`")));
-        }
-        (Some(p), None) => ctx.positive(c, abs_field, p)?,
-        (None, Some(g)) => {
-            ctx.check(
-                c,
-                gauge_field,
-                g,
-                g + ambient > 0.0,
-                "> −p_a (absolute pressure > 0)",
-            )? + ambient
-        }
-        (None, None) => fallback,
-    };
-    Ok(p)
 }
 
 /// Loss budget of a pipe (Eq. 3.7) from its spec.
@@ -567,18 +557,18 @@ impl Circuit {
             pressure_pa: ctx.positive("ambient", "pressure_pa", spec.ambient.pressure_pa)?,
             temperature_k: ctx.positive("ambient", "temperature_k", spec.ambient.temperature_k)?,
         };
-        let default_p = initial_pressure(
-            &ctx,
-            "initial",
-            PressureFields {
-                absolute: spec.initial.pressure_pa,
-                gauge: spec.initial.gauge_pressure_pa,
-                abs_field: "pressure_pa",
-                gauge_field: "gauge_pressure_pa",
-            },
-            ambient.pressure_pa,
-            ambient.pressure_pa,
-        )?;
+        let default_p = ctx
+            .pressure(
+                "initial",
+                PressureFields {
+                    absolute: spec.initial.pressure_pa,
+                    gauge: spec.initial.gauge_pressure_pa,
+                    abs_field: "pressure_pa",
+                    gauge_field: "gauge_pressure_pa",
+                },
+                ambient.pressure_pa,
+            )?
+            .unwrap_or(ambient.pressure_pa);
         let default_t = ctx.positive(
             "initial",
             "temperature_k",
@@ -643,18 +633,18 @@ impl Circuit {
             let c = s.name.as_str();
             let geometry = geometry_from(&ctx, s)?;
             let heat = heat_from(&ctx, c, s.heat_transfer)?;
-            let p0 = initial_pressure(
-                &ctx,
-                c,
-                PressureFields {
-                    absolute: s.initial_pressure_pa,
-                    gauge: s.initial_gauge_pressure_pa,
-                    abs_field: "initial_pressure_pa",
-                    gauge_field: "initial_gauge_pressure_pa",
-                },
-                default_p,
-                ambient.pressure_pa,
-            )?;
+            let p0 = ctx
+                .pressure(
+                    c,
+                    PressureFields {
+                        absolute: s.initial_pressure_pa,
+                        gauge: s.initial_gauge_pressure_pa,
+                        abs_field: "initial_pressure_pa",
+                        gauge_field: "initial_gauge_pressure_pa",
+                    },
+                    ambient.pressure_pa,
+                )?
+                .unwrap_or(default_p);
             let t0 = ctx.positive(
                 c,
                 "initial_temperature_k",
@@ -695,10 +685,9 @@ impl Circuit {
                 abs_field: "pressure_pa",
                 gauge_field: "gauge_pressure_pa",
             };
-            let p = initial_pressure(&ctx, c, fields, f64::NAN, ambient.pressure_pa)?;
-            if p.is_nan() {
+            let Some(p) = ctx.pressure(c, fields, ambient.pressure_pa)? else {
                 return Err(ctx.missing(c, "gauge_pressure_pa", "(or `pressure_pa`) for a source"));
-            }
+            };
             let t = ctx.positive(
                 c,
                 "temperature_k",
@@ -735,16 +724,8 @@ impl Circuit {
             let a = graph.node(c, "from", &s.from)?;
             let b = graph.node(c, "to", &s.to)?;
             graph.pair(c, a, b)?;
-            let length = ctx.positive(
-                c,
-                "length_m",
-                ctx.required(c, "length_m", s.length_m, "for a pipe")?,
-            )?;
-            let diameter = ctx.positive(
-                c,
-                "diameter_m",
-                ctx.required(c, "diameter_m", s.diameter_m, "for a pipe")?,
-            )?;
+            let length = ctx.required_positive(c, "length_m", s.length_m, "for a pipe")?;
+            let diameter = ctx.required_positive(c, "diameter_m", s.diameter_m, "for a pipe")?;
             let area = std::f64::consts::PI * diameter * diameter / 4.0;
             let budget = loss_budget(&ctx, s, length, diameter)?;
             let rho0 = graph.initial_density(&gas, a, b);
@@ -893,25 +874,17 @@ impl Circuit {
                             "field `conductance_m3_per_s_pa` applies only to model = \"iso6358\"",
                         ));
                     }
-                    let d = ctx.positive(
+                    let d = ctx.required_positive(
                         c,
                         "diameter_m",
-                        ctx.required(
-                            c,
-                            "diameter_m",
-                            s.diameter_m,
-                            "for an incompressible orifice",
-                        )?,
+                        s.diameter_m,
+                        "for an incompressible orifice",
                     )?;
-                    let z = ctx.positive(
+                    let z = ctx.required_positive(
                         c,
                         "loss_coefficient",
-                        ctx.required(
-                            c,
-                            "loss_coefficient",
-                            s.loss_coefficient,
-                            "for an incompressible orifice (ζ)",
-                        )?,
+                        s.loss_coefficient,
+                        "for an incompressible orifice (ζ)",
                     )?;
                     Law::IncompressibleAlgebraic {
                         pipe: IncompressiblePipe {
@@ -963,15 +936,11 @@ impl Circuit {
                     let full =
                         ctx.required(c, "full_opening_m", s.full_opening_m, "with `dead_band_m`")?;
                     let full = ctx.check(c, "full_opening_m", full, full > db, "> dead_band_m")?;
-                    let cmax = ctx.positive(
+                    let cmax = ctx.required_positive(
                         c,
                         "conductance_m3_per_s_pa",
-                        ctx.required(
-                            c,
-                            "conductance_m3_per_s_pa",
-                            s.conductance_m3_per_s_pa,
-                            "with `dead_band_m` (full-opening conductance)",
-                        )?,
+                        s.conductance_m3_per_s_pa,
+                        "with `dead_band_m` (full-opening conductance)",
                     )?;
                     let mut lever = vec![-full, -db, db, full];
                     let mut cond = vec![cmax, 0.0, 0.0, cmax];
@@ -1075,15 +1044,11 @@ impl Circuit {
                     let e = ctx.check(c, "engage_lever_m", e, true, "finite")?;
                     let travel =
                         ctx.positive(c, "opening_travel_m", s.opening_travel_m.unwrap_or(1e-3))?;
-                    let cmax = ctx.positive(
+                    let cmax = ctx.required_positive(
                         c,
                         "conductance_m3_per_s_pa",
-                        ctx.required(
-                            c,
-                            "conductance_m3_per_s_pa",
-                            s.conductance_m3_per_s_pa,
-                            "with `engage_lever_m`",
-                        )?,
+                        s.conductance_m3_per_s_pa,
+                        "with `engage_lever_m`",
                     )?;
                     LeverTableSpec {
                         lever_m: vec![e - travel, e],
