@@ -1,13 +1,10 @@
 //! Validation of a [`CircuitSpec`] and compilation into a [`Circuit`]: node graph, unknown layout,
 //! switching zones, sparsity entries and log channels.
 
-use std::collections::HashMap;
-
 use pneumetro_dae::VarKind;
 
 use super::model::*;
 use super::spec::*;
-use crate::chamber::{AreaLaw, ChamberGeometry, HeatTransfer, VolumeLaw};
 use crate::error::BuildError;
 use crate::flow::discretised::DiscretisedPipe;
 use crate::flow::enthalpy::EntryTemperature;
@@ -15,13 +12,18 @@ use crate::flow::fanno::FannoTable;
 use crate::flow::friction::{LossBudget, SingularLoss, colebrook_rough};
 use crate::flow::incompressible::IncompressiblePipe;
 use crate::flow::iso6358::Iso6358;
-use crate::gas::{Ambient, Gas};
 use crate::regularise::is_positive;
 use crate::table::MonotoneCubic;
 
+mod chamber;
 mod ctx;
+mod graph;
+mod settings;
+mod source;
 
 pub(crate) use ctx::{Ctx, PressureFields};
+use graph::Graph;
+use settings::Settings;
 
 /// Element before unknowns are allocated.
 struct Draft {
@@ -46,77 +48,6 @@ enum DraftLaw {
         alpha_per_kg: f64,
     },
     Discretised(DiscretisedPipe),
-}
-
-struct Graph<'a> {
-    ctx: Ctx<'a>,
-    index: HashMap<String, usize>,
-    nodes: Vec<Node>,
-    /// Initial (p, T) of each node.
-    init: Vec<(f64, f64)>,
-}
-
-impl Graph<'_> {
-    fn node(&self, component: &str, field: &str, name: &str) -> Result<usize, BuildError> {
-        self.index.get(name).copied().ok_or_else(|| {
-            let mut known: Vec<&str> = self.nodes.iter().map(|n| n.name.as_str()).collect();
-            known.sort_unstable();
-            BuildError::UnknownNode {
-                file: self.ctx.file.into(),
-                component: component.into(),
-                field: field.into(),
-                name: name.into(),
-                known: known.join(", ").into(),
-            }
-        })
-    }
-
-    fn chamber_node(&self, component: &str, field: &str, name: &str) -> Result<usize, BuildError> {
-        let i = self.node(component, field, name)?;
-        match self.nodes[i].kind {
-            NodeKind::Chamber(_) => Ok(i),
-            NodeKind::Boundary { role, .. } => Err(BuildError::WrongNodeKind {
-                file: self.ctx.file.into(),
-                component: component.into(),
-                field: field.into(),
-                name: name.into(),
-                problem: match role {
-                    BoundaryRole::Source => "a source; expected a chamber".into(),
-                    BoundaryRole::Atmosphere => "the atmosphere; expected a chamber".into(),
-                },
-            }),
-        }
-    }
-
-    fn is_boundary(&self, i: usize) -> bool {
-        matches!(self.nodes[i].kind, NodeKind::Boundary { .. })
-    }
-
-    /// Checks a two-port connection.
-    fn pair(&self, component: &str, a: usize, b: usize) -> Result<(), BuildError> {
-        if a == b {
-            return Err(self.ctx.topology(
-                component,
-                format!("connects node `{}` to itself", self.nodes[a].name),
-            ));
-        }
-        if self.is_boundary(a) && self.is_boundary(b) {
-            return Err(self.ctx.topology(
-                component,
-                format!(
-                    "connects two boundary nodes (`{}` and `{}`); a flow element needs at least one chamber",
-                    self.nodes[a].name, self.nodes[b].name
-                ),
-            ));
-        }
-        Ok(())
-    }
-
-    fn initial_density(&self, gas: &Gas, a: usize, b: usize) -> f64 {
-        let (pa, ta) = self.init[a];
-        let (pb, tb) = self.init[b];
-        0.5 * (gas.density(pa, ta) + gas.density(pb, tb))
-    }
 }
 
 /// The ISO 6358 fields of a component.
@@ -202,204 +133,6 @@ fn iso_from(
         o.reference_density_kg_per_m3 = ctx.positive(c, "reference_density_kg_per_m3", r)?;
     }
     Ok(o)
-}
-
-fn heat_from(
-    ctx: &Ctx,
-    c: &str,
-    spec: Option<HeatTransferSpec>,
-) -> Result<HeatTransfer, BuildError> {
-    Ok(match spec {
-        None | Some(HeatTransferSpec::Adiabatic) => HeatTransfer::Adiabatic,
-        Some(HeatTransferSpec::Newton { h_w_per_k }) => HeatTransfer::Newton {
-            h_w_per_k: ctx.non_negative(c, "heat_transfer.h_w_per_k", h_w_per_k)?,
-        },
-        Some(HeatTransferSpec::Wall {
-            inner_w_per_k,
-            outer_w_per_k,
-            heat_capacity_j_per_k,
-        }) => HeatTransfer::Wall {
-            inner_w_per_k: ctx.positive(c, "heat_transfer.inner_w_per_k", inner_w_per_k)?,
-            outer_w_per_k: ctx.non_negative(c, "heat_transfer.outer_w_per_k", outer_w_per_k)?,
-            heat_capacity_j_per_k: ctx.positive(
-                c,
-                "heat_transfer.heat_capacity_j_per_k",
-                heat_capacity_j_per_k,
-            )?,
-        },
-    })
-}
-
-/// The fields of one bellows characteristic y(z): a table, or a nominal value with a gradient
-/// (the linear law); the table excludes the two others.
-struct Characteristic<'s> {
-    /// What the tabulated values are, in errors ("volume", "area").
-    values: &'s str,
-    table: Option<&'s ZTableSpec>,
-    table_field: &'s str,
-    nominal_given: bool,
-    nominal_field: &'s str,
-    gradient_given: bool,
-    gradient_field: &'s str,
-}
-
-/// The table of characteristic `k` (every value > 0), `None` when it is linear.
-fn tabulated(ctx: &Ctx, c: &str, k: Characteristic) -> Result<Option<MonotoneCubic>, BuildError> {
-    let Some(t) = k.table else {
-        return Ok(None);
-    };
-    if k.nominal_given {
-        return Err(ctx.conflict(c, &format!("`{}` and `{}`", k.nominal_field, k.table_field)));
-    }
-    if k.gradient_given {
-        return Err(ctx.conflict(
-            c,
-            &format!("`{}` and `{}`", k.gradient_field, k.table_field),
-        ));
-    }
-    for (i, v) in t.values.iter().enumerate() {
-        if !is_positive(*v) {
-            return Err(ctx.table(
-                c,
-                k.table_field,
-                format!("{} {i} = {v} must be > 0", k.values),
-            ));
-        }
-    }
-    Ok(Some(ctx.table_shape(
-        c,
-        k.table_field,
-        &t.z_m,
-        &t.values,
-    )?))
-}
-
-fn geometry_from(ctx: &Ctx, s: &ChamberSpec) -> Result<ChamberGeometry, BuildError> {
-    let c = s.name.as_str();
-    let reject = |field: &str, v: bool| -> Result<(), BuildError> {
-        if v {
-            Err(ctx.topology(
-                c,
-                format!("field `{field}` does not apply to kind = {:?}", s.kind).to_lowercase(),
-            ))
-        } else {
-            Ok(())
-        }
-    };
-    match s.kind {
-        ChamberKind::Tank => {
-            reject("volume_gradient_m2", s.volume_gradient_m2.is_some())?;
-            reject("effective_area_m2", s.effective_area_m2.is_some())?;
-            reject("volume_table", s.volume_table.is_some())?;
-            reject("piston_area_m2", s.piston_area_m2.is_some())?;
-            Ok(ChamberGeometry::Rigid {
-                volume_m3: ctx.required_positive(
-                    c,
-                    "volume_m3",
-                    s.volume_m3,
-                    "for a tank (its volume, m³)",
-                )?,
-            })
-        }
-        ChamberKind::Bellows => {
-            reject("piston_area_m2", s.piston_area_m2.is_some())?;
-            reject("side", s.side.is_some())?;
-            let volume = Characteristic {
-                values: "volume",
-                table: s.volume_table.as_ref(),
-                table_field: "volume_table",
-                nominal_given: s.volume_m3.is_some(),
-                nominal_field: "volume_m3",
-                gradient_given: s.volume_gradient_m2.is_some(),
-                gradient_field: "volume_gradient_m2",
-            };
-            let volume = match tabulated(ctx, c, volume)? {
-                Some(t) => VolumeLaw::Table(t),
-                None => {
-                    let v = ctx.required(
-                        c,
-                        "volume_m3",
-                        s.volume_m3,
-                        "for a bellows (nominal volume V_b0, m³, Eq. 2.1)",
-                    )?;
-                    let g = ctx.required(
-                        c,
-                        "volume_gradient_m2",
-                        s.volume_gradient_m2,
-                        "for a linear bellows (dV_b/dz, m², Eq. 2.1)",
-                    )?;
-                    VolumeLaw::Linear {
-                        nominal_m3: ctx.positive(c, "volume_m3", v)?,
-                        gradient_m2: ctx.non_negative(c, "volume_gradient_m2", g)?,
-                    }
-                }
-            };
-            let area = Characteristic {
-                values: "area",
-                table: s.effective_area_table.as_ref(),
-                table_field: "effective_area_table",
-                nominal_given: s.effective_area_m2.is_some(),
-                nominal_field: "effective_area_m2",
-                gradient_given: s.effective_area_gradient_m.is_some(),
-                gradient_field: "effective_area_gradient_m",
-            };
-            let area = match tabulated(ctx, c, area)? {
-                Some(t) => AreaLaw::Table(t),
-                None => {
-                    let a = ctx.required(
-                        c,
-                        "effective_area_m2",
-                        s.effective_area_m2,
-                        "for a bellows (A_e0, m², Eq. 2.3)",
-                    )?;
-                    let g = s.effective_area_gradient_m.unwrap_or(0.0);
-                    AreaLaw::Linear {
-                        nominal_m2: ctx.positive(c, "effective_area_m2", a)?,
-                        gradient_m: ctx.check(c, "effective_area_gradient_m", g, true, "finite")?,
-                    }
-                }
-            };
-            Ok(ChamberGeometry::Moving { volume, area })
-        }
-        ChamberKind::Cylinder => {
-            reject("volume_gradient_m2", s.volume_gradient_m2.is_some())?;
-            reject("effective_area_m2", s.effective_area_m2.is_some())?;
-            reject("volume_table", s.volume_table.is_some())?;
-            let v = ctx.required(
-                c,
-                "volume_m3",
-                s.volume_m3,
-                "for a cylinder chamber (volume at zero stroke, m³)",
-            )?;
-            let a = ctx.required_positive(
-                c,
-                "piston_area_m2",
-                s.piston_area_m2,
-                "for a cylinder chamber (m²)",
-            )?;
-            let sign = match s.side {
-                Some(CylinderSide::Cap) => 1.0,
-                Some(CylinderSide::Rod) => -1.0,
-                None => {
-                    return Err(ctx.missing(
-                        c,
-                        "side",
-                        "for a cylinder chamber (\"cap\" or \"rod\")",
-                    ));
-                }
-            };
-            Ok(ChamberGeometry::Moving {
-                volume: VolumeLaw::Linear {
-                    nominal_m3: ctx.positive(c, "volume_m3", v)?,
-                    gradient_m2: sign * a,
-                },
-                area: AreaLaw::Linear {
-                    nominal_m2: sign * a,
-                    gradient_m: 0.0,
-                },
-            })
-        }
-    }
 }
 
 /// Loss budget of a pipe (Eq. 3.7) from its spec.
@@ -534,6 +267,17 @@ fn levelling_table(
     Ok((tab, exhaust, supply))
 }
 
+/// State shared by the compilation steps: what the circuit-wide sections gave, the node graph
+/// and the components compiled so far.
+struct Compiler<'a> {
+    ctx: Ctx<'a>,
+    settings: Settings,
+    graph: Graph<'a>,
+    chambers: Vec<Chamber>,
+    /// Chamber index of each moving chamber, in port order.
+    bellows: Vec<usize>,
+}
+
 impl Circuit {
     /// Validates `spec` and compiles it. `file` names the source in error messages.
     pub fn compile(spec: &CircuitSpec, file: &str) -> Result<Circuit, BuildError> {
@@ -545,165 +289,38 @@ impl Circuit {
             expanded = super::double_acting::expand(spec, &ctx)?;
             &expanded
         };
-        let gas = Gas {
-            gamma: ctx.check("gas", "gamma", spec.gas.gamma, spec.gas.gamma > 1.0, "> 1")?,
-            gas_constant_j_per_kg_k: ctx.positive(
-                "gas",
-                "gas_constant_j_per_kg_k",
-                spec.gas.gas_constant_j_per_kg_k,
-            )?,
-        };
-        let ambient = Ambient {
-            pressure_pa: ctx.positive("ambient", "pressure_pa", spec.ambient.pressure_pa)?,
-            temperature_k: ctx.positive("ambient", "temperature_k", spec.ambient.temperature_k)?,
-        };
-        let default_p = ctx
-            .pressure(
-                "initial",
-                PressureFields {
-                    absolute: spec.initial.pressure_pa,
-                    gauge: spec.initial.gauge_pressure_pa,
-                    abs_field: "pressure_pa",
-                    gauge_field: "gauge_pressure_pa",
-                },
-                ambient.pressure_pa,
-            )?
-            .unwrap_or(ambient.pressure_pa);
-        let default_t = ctx.positive(
-            "initial",
-            "temperature_k",
-            spec.initial.temperature_k.unwrap_or(ambient.temperature_k),
-        )?;
-        let opts = &spec.options;
-        let dp_small = ctx.positive("options", "dp_small_pa", opts.dp_small_pa)?;
-        let q_small = ctx.positive("options", "q_small_kg_per_s", opts.q_small_kg_per_s)?;
+        let settings = Settings::from_spec(&ctx, spec)?;
+        let names = graph::unique_names(&ctx, spec)?;
 
-        // Names must be unique over nodes and components.
-        let mut seen: HashMap<&str, ()> = HashMap::new();
-        let mut names: Vec<&str> = vec![ATMOSPHERE];
-        names.extend(spec.chambers.iter().map(|c| c.name.as_str()));
-        names.extend(spec.sources.iter().map(|c| c.name.as_str()));
-        names.extend(spec.pipes.iter().map(|c| c.name.as_str()));
-        names.extend(spec.orifices.iter().map(|c| c.name.as_str()));
-        names.extend(spec.levelling_valves.iter().map(|c| c.name.as_str()));
-        names.extend(spec.safety_valves.iter().map(|c| c.name.as_str()));
-        names.extend(spec.differential_valves.iter().map(|c| c.name.as_str()));
-        names.extend(spec.leaks.iter().map(|c| c.name.as_str()));
-        names.extend(spec.check_valves.iter().map(|c| c.name.as_str()));
-        for n in names {
-            if n.is_empty() {
-                return Err(ctx.missing("(unnamed)", "name", "(a non-empty component name)"));
-            }
-            if seen.insert(n, ()).is_some() {
-                return Err(BuildError::DuplicateName {
-                    file: file.into(),
-                    component: n.into(),
-                });
-            }
-        }
-
-        // Nodes.
-        let mut graph = Graph {
-            ctx: Ctx { file },
-            index: HashMap::new(),
-            nodes: Vec::new(),
-            init: Vec::new(),
+        let mut c = Compiler {
+            ctx,
+            graph: Graph::with_atmosphere(ctx, &settings.ambient),
+            settings,
+            chambers: Vec::new(),
+            bellows: Vec::new(),
         };
-        let add_node = |g: &mut Graph, name: &str, kind: NodeKind, init: (f64, f64)| {
-            g.index.insert(name.to_string(), g.nodes.len());
-            g.nodes.push(Node {
-                name: name.to_string(),
-                kind,
-            });
-            g.init.push(init);
-        };
-        add_node(
-            &mut graph,
-            ATMOSPHERE,
-            NodeKind::Boundary {
-                pressure_pa: ambient.pressure_pa,
-                temperature_k: ambient.temperature_k,
-                role: BoundaryRole::Atmosphere,
-            },
-            (ambient.pressure_pa, ambient.temperature_k),
-        );
-        let mut chambers = Vec::new();
-        let mut bellows = Vec::new();
         for s in &spec.chambers {
-            let c = s.name.as_str();
-            let geometry = geometry_from(&ctx, s)?;
-            let heat = heat_from(&ctx, c, s.heat_transfer)?;
-            let p0 = ctx
-                .pressure(
-                    c,
-                    PressureFields {
-                        absolute: s.initial_pressure_pa,
-                        gauge: s.initial_gauge_pressure_pa,
-                        abs_field: "initial_pressure_pa",
-                        gauge_field: "initial_gauge_pressure_pa",
-                    },
-                    ambient.pressure_pa,
-                )?
-                .unwrap_or(default_p);
-            let t0 = ctx.positive(
-                c,
-                "initial_temperature_k",
-                s.initial_temperature_k.unwrap_or(default_t),
-            )?;
-            let (v0, _) = geometry.volume(0.0);
-            if !is_positive(v0) {
-                return Err(ctx.range(c, "volume_m3", v0, "the volume at z = 0 must be > 0"));
-            }
-            let idx = chambers.len();
-            let port = if geometry.is_moving() {
-                bellows.push(idx);
-                Some(bellows.len() - 1)
-            } else {
-                None
-            };
-            add_node(&mut graph, c, NodeKind::Chamber(idx), (p0, t0));
-            chambers.push(Chamber {
-                name: c.to_string(),
-                node: graph.nodes.len() - 1,
-                geometry,
-                heat,
-                mass: 0,
-                energy: 0,
-                wall: None,
-                work: None,
-                heat_lost: None,
-                bellows: port,
-                initial_pressure_pa: p0,
-                initial_temperature_k: t0,
-            });
+            c.chamber(s)?;
         }
         for s in &spec.sources {
-            let c = s.name.as_str();
-            let fields = PressureFields {
-                absolute: s.pressure_pa,
-                gauge: s.gauge_pressure_pa,
-                abs_field: "pressure_pa",
-                gauge_field: "gauge_pressure_pa",
-            };
-            let Some(p) = ctx.pressure(c, fields, ambient.pressure_pa)? else {
-                return Err(ctx.missing(c, "gauge_pressure_pa", "(or `pressure_pa`) for a source"));
-            };
-            let t = ctx.positive(
-                c,
-                "temperature_k",
-                s.temperature_k.unwrap_or(ambient.temperature_k),
-            )?;
-            add_node(
-                &mut graph,
-                c,
-                NodeKind::Boundary {
-                    pressure_pa: p,
-                    temperature_k: t,
-                    role: BoundaryRole::Source,
-                },
-                (p, t),
-            );
+            c.source(s)?;
         }
+        let Compiler {
+            ctx,
+            settings,
+            graph,
+            mut chambers,
+            bellows,
+        } = c;
+        let Settings {
+            gas,
+            ambient,
+            dp_small_pa: dp_small,
+            q_small_kg_per_s: q_small,
+            events,
+            energy_accounting,
+            ..
+        } = settings;
 
         // Levers (inputs named by valves).
         let mut levers: Vec<String> = Vec::new();
@@ -718,7 +335,6 @@ impl Circuit {
 
         // Flow elements.
         let mut drafts: Vec<Draft> = Vec::new();
-        let events = opts.switching == Switching::Events;
         for s in &spec.pipes {
             let c = s.name.as_str();
             let a = graph.node(c, "from", &s.from)?;
@@ -1312,7 +928,7 @@ impl Circuit {
                 role,
             });
         }
-        if opts.energy_accounting {
+        if energy_accounting {
             for ch in chambers.iter_mut() {
                 ch.work = Some(push(format!("{}.work_j", ch.name)));
                 ch.heat_lost = Some(push(format!("{}.heat_lost_j", ch.name)));
@@ -1340,7 +956,7 @@ impl Circuit {
                 h,
                 &ctx,
                 &ambient,
-                &|n| graph.index.contains_key(n) || seen.contains_key(n),
+                &|n| graph.index.contains_key(n) || names.contains(n),
                 var_kinds.len(),
             )?),
             None => None,
