@@ -9,20 +9,23 @@ use crate::error::BuildError;
 use crate::flow::discretised::DiscretisedPipe;
 use crate::flow::enthalpy::EntryTemperature;
 use crate::flow::fanno::FannoTable;
-use crate::flow::friction::{LossBudget, SingularLoss, colebrook_rough};
 use crate::flow::incompressible::IncompressiblePipe;
-use crate::flow::iso6358::Iso6358;
-use crate::regularise::is_positive;
 use crate::table::MonotoneCubic;
 
 mod chamber;
 mod ctx;
 mod graph;
+mod iso;
+mod orifice;
+mod pipe;
 mod settings;
 mod source;
 
 pub(crate) use ctx::{Ctx, PressureFields};
+pub(crate) use pipe::loss_budget;
+
 use graph::Graph;
+use iso::{iso_fields, iso_from, lever_iso};
 use settings::Settings;
 
 /// Element before unknowns are allocated.
@@ -48,161 +51,6 @@ enum DraftLaw {
         alpha_per_kg: f64,
     },
     Discretised(DiscretisedPipe),
-}
-
-/// The ISO 6358 fields of a component.
-struct IsoFields {
-    conductance: Option<f64>,
-    critical_ratio: Option<f64>,
-    subsonic_index: Option<f64>,
-    laminar_ratio: Option<f64>,
-    reference_density: Option<f64>,
-}
-
-macro_rules! iso_fields {
-    ($s:expr) => {
-        IsoFields {
-            conductance: $s.conductance_m3_per_s_pa,
-            critical_ratio: $s.critical_ratio,
-            subsonic_index: $s.subsonic_index,
-            laminar_ratio: $s.laminar_ratio,
-            reference_density: $s.reference_density_kg_per_m3,
-        }
-    };
-}
-
-macro_rules! lever_iso {
-    ($s:expr) => {
-        IsoFields {
-            conductance: None,
-            ..iso_fields!($s)
-        }
-    };
-}
-
-/// ISO 6358 restriction from the fields; without a required conductance the restriction has
-/// C = 1 and the conductance comes from a lever table.
-fn iso_from(
-    ctx: &Ctx,
-    c: &str,
-    fields: IsoFields,
-    conductance_required: bool,
-) -> Result<Iso6358, BuildError> {
-    let IsoFields {
-        conductance,
-        critical_ratio,
-        subsonic_index,
-        laminar_ratio,
-        reference_density,
-    } = fields;
-    let cond = match conductance {
-        Some(v) => ctx.non_negative(c, "conductance_m3_per_s_pa", v)?,
-        None if conductance_required => {
-            return Err(ctx.missing(
-                c,
-                "conductance_m3_per_s_pa",
-                "(ISO 6358 sonic conductance, m³/(s·Pa))",
-            ));
-        }
-        None => 1.0,
-    };
-    let mut o = Iso6358::new(cond, 0.53);
-    if let Some(b) = critical_ratio {
-        o.critical_ratio = ctx.check(c, "critical_ratio", b, b > 0.0 && b < 1.0, "0 < b < 1")?;
-    }
-    if let Some(m) = subsonic_index {
-        o.subsonic_index = ctx.check(c, "subsonic_index", m, m > 0.0 && m <= 1.0, "0 < m <= 1")?;
-    }
-    if let Some(l) = laminar_ratio {
-        o.laminar_ratio = ctx.check(
-            c,
-            "laminar_ratio",
-            l,
-            l > o.critical_ratio && l < 1.0,
-            "critical_ratio < laminar_ratio < 1",
-        )?;
-    } else if o.laminar_ratio <= o.critical_ratio {
-        return Err(ctx.range(
-            c,
-            "critical_ratio",
-            o.critical_ratio,
-            "< laminar_ratio (default 0.999)",
-        ));
-    }
-    if let Some(r) = reference_density {
-        o.reference_density_kg_per_m3 = ctx.positive(c, "reference_density_kg_per_m3", r)?;
-    }
-    Ok(o)
-}
-
-/// Loss budget of a pipe (Eq. 3.7) from its spec.
-pub(crate) fn loss_budget(
-    ctx: &Ctx,
-    s: &PipeSpec,
-    length: f64,
-    diameter: f64,
-) -> Result<LossBudget, BuildError> {
-    let c = s.name.as_str();
-    let given = [
-        s.friction_factor.is_some(),
-        s.roughness_m.is_some(),
-        s.distributed_loss.is_some(),
-    ]
-    .iter()
-    .filter(|v| **v)
-    .count();
-    if given > 1 {
-        return Err(ctx.conflict(c, "`friction_factor`, `roughness_m` and `distributed_loss`"));
-    }
-    let distributed = if let Some(l) = s.friction_factor {
-        ctx.positive(c, "friction_factor", l)? * length / diameter
-    } else if let Some(e) = s.roughness_m {
-        let e = ctx.check(
-            c,
-            "roughness_m",
-            e,
-            e > 0.0 && e < diameter,
-            "0 < roughness_m < diameter_m",
-        )?;
-        colebrook_rough(e, diameter) * length / diameter
-    } else if let Some(d) = s.distributed_loss {
-        ctx.non_negative(c, "distributed_loss", d)?
-    } else if s.total_loss_coefficient.is_some() {
-        0.0
-    } else {
-        return Err(ctx.missing(
-            c,
-            "friction_factor",
-            "(or `roughness_m`, `distributed_loss` or `total_loss_coefficient`) to define the pipe losses",
-        ));
-    };
-    let mut singular = Vec::new();
-    for l in &s.singular_losses {
-        singular.push(SingularLoss {
-            name: l.name.clone(),
-            count: l.count,
-            zeta: ctx.non_negative(c, &format!("singular_losses.{}.zeta", l.name), l.zeta)?,
-        });
-    }
-    let exit = ctx.non_negative(c, "exit_loss", s.exit_loss.unwrap_or(1.0))?;
-    let total_override = match s.total_loss_coefficient {
-        Some(t) => Some(ctx.positive(c, "total_loss_coefficient", t)?),
-        None => None,
-    };
-    Ok(LossBudget {
-        distributed,
-        singular,
-        exit,
-        total_override,
-    })
-}
-
-fn density_of(spec: Option<DensitySpec>, initial: f64) -> Density {
-    match spec.unwrap_or_default() {
-        DensitySpec::Initial => Density::Constant(initial),
-        DensitySpec::Mean => Density::Mean,
-        DensitySpec::Upstream => Density::Upstream,
-    }
 }
 
 /// Lever table of a levelling valve: conductance ≥ 0, zero at lever 0, non-increasing for
@@ -276,6 +124,7 @@ struct Compiler<'a> {
     chambers: Vec<Chamber>,
     /// Chamber index of each moving chamber, in port order.
     bellows: Vec<usize>,
+    drafts: Vec<Draft>,
 }
 
 impl Circuit {
@@ -298,6 +147,7 @@ impl Circuit {
             settings,
             chambers: Vec::new(),
             bellows: Vec::new(),
+            drafts: Vec::new(),
         };
         for s in &spec.chambers {
             c.chamber(s)?;
@@ -305,17 +155,23 @@ impl Circuit {
         for s in &spec.sources {
             c.source(s)?;
         }
+        for s in &spec.pipes {
+            c.pipe(s)?;
+        }
+        for s in &spec.orifices {
+            c.orifice(s)?;
+        }
         let Compiler {
             ctx,
             settings,
             graph,
             mut chambers,
             bellows,
+            mut drafts,
         } = c;
         let Settings {
             gas,
             ambient,
-            dp_small_pa: dp_small,
             q_small_kg_per_s: q_small,
             events,
             energy_accounting,
@@ -334,199 +190,6 @@ impl Circuit {
         };
 
         // Flow elements.
-        let mut drafts: Vec<Draft> = Vec::new();
-        for s in &spec.pipes {
-            let c = s.name.as_str();
-            let a = graph.node(c, "from", &s.from)?;
-            let b = graph.node(c, "to", &s.to)?;
-            graph.pair(c, a, b)?;
-            let length = ctx.required_positive(c, "length_m", s.length_m, "for a pipe")?;
-            let diameter = ctx.required_positive(c, "diameter_m", s.diameter_m, "for a pipe")?;
-            let area = std::f64::consts::PI * diameter * diameter / 4.0;
-            let budget = loss_budget(&ctx, s, length, diameter)?;
-            let rho0 = graph.initial_density(&gas, a, b);
-            let dps = ctx.positive(c, "dp_small_pa", s.dp_small_pa.unwrap_or(dp_small))?;
-            let entry = s.entry_temperature.unwrap_or_default();
-            if let EntryTemperature::Exchange {
-                conductance_w_per_k,
-            } = entry
-            {
-                ctx.non_negative(
-                    c,
-                    "entry_temperature.conductance_w_per_k",
-                    conductance_w_per_k,
-                )?;
-            }
-            let only = |field: &str, present: bool, model: &str| -> Result<(), BuildError> {
-                if present {
-                    Err(ctx.topology(
-                        c,
-                        format!("field `{field}` applies only to model = \"{model}\""),
-                    ))
-                } else {
-                    Ok(())
-                }
-            };
-            if s.model != PipeModel::Discretised {
-                only("cells", s.cells.is_some(), "discretised")?;
-                only(
-                    "numerical_dissipation",
-                    s.numerical_dissipation.is_some(),
-                    "discretised",
-                )?;
-            }
-            if s.model != PipeModel::FannoDifferential {
-                only(
-                    "delay_per_kg",
-                    s.delay_per_kg.is_some(),
-                    "fanno-differential",
-                )?;
-            }
-            let total = budget.total();
-            let inc = IncompressiblePipe {
-                area_m2: area,
-                length_m: length,
-                loss_coefficient: total,
-            };
-            let fanno_table = || -> Result<FannoTable, BuildError> {
-                let xi_f = budget.friction_equivalent();
-                if !is_positive(xi_f) {
-                    return Err(ctx.range(
-                        c,
-                        "total_loss_coefficient",
-                        total,
-                        "Fanno models need friction: total loss minus exit loss must be > 0",
-                    ));
-                }
-                Ok(FannoTable::new(xi_f, gas.gamma))
-            };
-            let law = match s.model {
-                PipeModel::IncompressibleAlgebraic => {
-                    DraftLaw::Ready(Law::IncompressibleAlgebraic {
-                        pipe: inc,
-                        density: density_of(s.density, rho0),
-                        dp_small_pa: dps,
-                    })
-                }
-                PipeModel::IncompressibleDifferential => DraftLaw::IncDiff {
-                    pipe: inc,
-                    density: density_of(s.density, rho0),
-                },
-                PipeModel::FannoAlgebraic => DraftLaw::Ready(Law::FannoAlgebraic {
-                    table: fanno_table()?,
-                    area_m2: area,
-                    dp_small_pa: dps,
-                }),
-                PipeModel::FannoDifferential => {
-                    let alpha = match s.delay_per_kg {
-                        Some(a) => ctx.positive(c, "delay_per_kg", a)?,
-                        None => inc.delay_parameter(rho0),
-                    };
-                    DraftLaw::FannoDiff {
-                        table: fanno_table()?,
-                        area_m2: area,
-                        alpha_per_kg: alpha,
-                    }
-                }
-                PipeModel::Discretised => {
-                    if !matches!(entry, EntryTemperature::Upstream) {
-                        return Err(ctx.topology(
-                            c,
-                            "field `entry_temperature` must be \"upstream\" for model = \"discretised\" (the pipe is adiabatic)",
-                        ));
-                    }
-                    let cells = s.cells.unwrap_or(20);
-                    if !(2..=10_000).contains(&cells) {
-                        return Err(ctx.range(c, "cells", cells as f64, "2 <= cells <= 10000"));
-                    }
-                    let nu = s.numerical_dissipation.unwrap_or(0.5);
-                    let nu = ctx.check(
-                        c,
-                        "numerical_dissipation",
-                        nu,
-                        (0.0..=2.0).contains(&nu),
-                        "0 <= ν <= 2",
-                    )?;
-                    let t_mean = 0.5 * (graph.init[a].1 + graph.init[b].1);
-                    DraftLaw::Discretised(DiscretisedPipe {
-                        cells,
-                        area_m2: area,
-                        length_m: length,
-                        friction_coefficient: budget.friction_equivalent(),
-                        dissipation_m_per_s: nu * gas.speed_of_sound(t_mean) / 8.0,
-                        q_small_kg_per_s: q_small,
-                    })
-                }
-            };
-            drafts.push(Draft {
-                name: c.into(),
-                component: c.into(),
-                a,
-                b,
-                law,
-                entry,
-                zone: None,
-            });
-        }
-        for s in &spec.orifices {
-            let c = s.name.as_str();
-            let a = graph.node(c, "from", &s.from)?;
-            let b = graph.node(c, "to", &s.to)?;
-            graph.pair(c, a, b)?;
-            let law = match s.model {
-                OrificeModel::Iso6358 => {
-                    if s.diameter_m.is_some() || s.loss_coefficient.is_some() {
-                        return Err(ctx.topology(c, "fields `diameter_m` and `loss_coefficient` apply only to model = \"incompressible\""));
-                    }
-                    Law::Iso {
-                        orifice: iso_from(&ctx, c, iso_fields!(s), true)?,
-                        opening: Opening::Fixed,
-                    }
-                }
-                OrificeModel::Incompressible => {
-                    if s.conductance_m3_per_s_pa.is_some() {
-                        return Err(ctx.topology(
-                            c,
-                            "field `conductance_m3_per_s_pa` applies only to model = \"iso6358\"",
-                        ));
-                    }
-                    let d = ctx.required_positive(
-                        c,
-                        "diameter_m",
-                        s.diameter_m,
-                        "for an incompressible orifice",
-                    )?;
-                    let z = ctx.required_positive(
-                        c,
-                        "loss_coefficient",
-                        s.loss_coefficient,
-                        "for an incompressible orifice (ζ)",
-                    )?;
-                    Law::IncompressibleAlgebraic {
-                        pipe: IncompressiblePipe {
-                            area_m2: std::f64::consts::PI * d * d / 4.0,
-                            length_m: 1.0,
-                            loss_coefficient: z,
-                        },
-                        density: density_of(s.density, graph.initial_density(&gas, a, b)),
-                        dp_small_pa: ctx.positive(
-                            c,
-                            "dp_small_pa",
-                            s.dp_small_pa.unwrap_or(dp_small),
-                        )?,
-                    }
-                }
-            };
-            drafts.push(Draft {
-                name: c.into(),
-                component: c.into(),
-                a,
-                b,
-                law: DraftLaw::Ready(law),
-                entry: s.entry_temperature.unwrap_or_default(),
-                zone: None,
-            });
-        }
         for s in &spec.levelling_valves {
             let c = s.name.as_str();
             let ch = graph.chamber_node(c, "chamber", &s.chamber)?;
