@@ -1,8 +1,7 @@
 //! Chambers (§2.4): tanks, bellows (linear or tabulated, Eqs. 2.1 and 2.3), cylinder chambers,
 //! their heat transfer (Eqs. 2.13–2.14) and initial state.
 
-use super::ctx::PressureFields;
-use super::{Compiler, Ctx};
+use super::{Compiler, Ctx, PressureFields};
 use crate::chamber::{AreaLaw, ChamberGeometry, HeatTransfer, VolumeLaw};
 use crate::circuit::model::*;
 use crate::circuit::spec::*;

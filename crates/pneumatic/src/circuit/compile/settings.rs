@@ -1,8 +1,7 @@
 //! The circuit-wide sections: gas, atmosphere, default initial state of the chambers and the
 //! numerical options.
 
-use super::Ctx;
-use super::ctx::PressureFields;
+use super::{Ctx, PressureFields};
 use crate::circuit::spec::*;
 use crate::error::BuildError;
 use crate::gas::{Ambient, Gas};

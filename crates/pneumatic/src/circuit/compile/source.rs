@@ -1,8 +1,7 @@
 //! Pressure sources: boundary nodes at a fixed pressure and temperature (the compressed-air
 //! supply). The other boundary node, the atmosphere, is the graph's first node.
 
-use super::Compiler;
-use super::ctx::PressureFields;
+use super::{Compiler, PressureFields};
 use crate::circuit::model::*;
 use crate::circuit::spec::*;
 use crate::error::BuildError;
