@@ -92,44 +92,33 @@ impl Compiler<'_> {
         let lever = self.lever(&s.lever);
         let events = self.settings.events;
         let entry = s.entry_temperature.unwrap_or_default();
-        self.drafts.push(Draft {
-            name: format!("{c}.supply"),
-            component: c.into(),
-            a: src,
-            b: ch,
-            law: DraftLaw::Ready(Law::Iso {
-                orifice,
-                opening: Opening::Lever {
+        // Supply (source → chamber, opens above the supply edge), then exhaust (chamber →
+        // exhaust, opens below the exhaust edge).
+        let branches = [
+            ("supply", src, ch, supply_tab, supply_edge, 1.0),
+            ("exhaust", ch, exh, exhaust_tab, exhaust_edge, -1.0),
+        ];
+        for (branch, a, b, table, edge_m, sign) in branches {
+            self.drafts.push(Draft {
+                name: format!("{c}.{branch}"),
+                component: c.into(),
+                a,
+                b,
+                law: DraftLaw::Ready(Law::Iso {
+                    orifice,
+                    opening: Opening::Lever {
+                        input: lever,
+                        table,
+                    },
+                }),
+                entry,
+                zone: (events && edge_m.is_finite()).then_some(RootKind::Lever {
                     input: lever,
-                    table: supply_tab,
-                },
-            }),
-            entry,
-            zone: (events && supply_edge.is_finite()).then_some(RootKind::Lever {
-                input: lever,
-                threshold_m: supply_edge,
-                sign: 1.0,
-            }),
-        });
-        self.drafts.push(Draft {
-            name: format!("{c}.exhaust"),
-            component: c.into(),
-            a: ch,
-            b: exh,
-            law: DraftLaw::Ready(Law::Iso {
-                orifice,
-                opening: Opening::Lever {
-                    input: lever,
-                    table: exhaust_tab,
-                },
-            }),
-            entry,
-            zone: (events && exhaust_edge.is_finite()).then_some(RootKind::Lever {
-                input: lever,
-                threshold_m: exhaust_edge,
-                sign: -1.0,
-            }),
-        });
+                    threshold_m: edge_m,
+                    sign,
+                }),
+            });
+        }
         Ok(())
     }
 }
