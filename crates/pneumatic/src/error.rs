@@ -168,3 +168,26 @@ impl BuildError {
         }
     }
 }
+
+/// Parses a TOML description (circuit or rig); `file` names it in errors.
+pub(crate) fn parse_toml<T: serde::de::DeserializeOwned>(
+    text: &str,
+    file: &str,
+) -> Result<T, BuildError> {
+    toml::from_str(text).map_err(|e| BuildError::Parse {
+        file: file.into(),
+        message: e.to_string().into(),
+    })
+}
+
+/// Reads and parses a TOML description file.
+pub(crate) fn read_toml<T: serde::de::DeserializeOwned>(
+    path: &std::path::Path,
+) -> Result<T, BuildError> {
+    let file = path.display().to_string();
+    let text = std::fs::read_to_string(path).map_err(|e| BuildError::Io {
+        file: file.as_str().into(),
+        message: e.to_string().into(),
+    })?;
+    parse_toml(&text, &file)
+}

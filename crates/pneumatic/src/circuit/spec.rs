@@ -619,19 +619,11 @@ pub struct CheckValveSpec {
 impl CircuitSpec {
     /// Parses a TOML text; `file` names it in error messages.
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, crate::BuildError> {
-        toml::from_str(text).map_err(|e| crate::BuildError::Parse {
-            file: file.into(),
-            message: e.to_string().into(),
-        })
+        crate::error::parse_toml(text, file)
     }
 
     /// Reads and parses a TOML file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, crate::BuildError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| crate::BuildError::Io {
-            file: file.as_str().into(),
-            message: e.to_string().into(),
-        })?;
-        Self::from_toml_str(&text, &file)
+        crate::error::read_toml(path)
     }
 }

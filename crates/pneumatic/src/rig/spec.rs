@@ -196,20 +196,12 @@ pub struct EquivalentMechanicalSpec {
 impl RigSpec {
     /// Parses a rig TOML text; `file` names it in errors.
     pub fn from_toml_str(text: &str, file: &str) -> Result<Self, BuildError> {
-        toml::from_str(text).map_err(|e| BuildError::Parse {
-            file: file.into(),
-            message: e.to_string().into(),
-        })
+        crate::error::parse_toml(text, file)
     }
 
     /// Reads a rig TOML file.
     pub fn from_file(path: &std::path::Path) -> Result<Self, BuildError> {
-        let file = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| BuildError::Io {
-            file: file.as_str().into(),
-            message: e.to_string().into(),
-        })?;
-        Self::from_toml_str(&text, &file)
+        crate::error::read_toml(path)
     }
 
     /// The line called `name`.
