@@ -64,6 +64,7 @@ impl Compiler<'_> {
     }
 }
 
+/// Heat-transfer model of chamber `c` (default adiabatic).
 fn heat_from(
     ctx: &Ctx,
     c: &str,
@@ -134,6 +135,7 @@ fn tabulated(ctx: &Ctx, c: &str, k: Characteristic) -> Result<Option<MonotoneCub
     )?))
 }
 
+/// Volume and effective-area laws of chamber `s`, checked against its kind.
 fn geometry_from(ctx: &Ctx, s: &ChamberSpec) -> Result<ChamberGeometry, BuildError> {
     let c = s.name.as_str();
     let reject = |field: &str, v: bool| -> Result<(), BuildError> {

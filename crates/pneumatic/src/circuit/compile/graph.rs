@@ -82,6 +82,7 @@ impl Graph<'_> {
         self.nodes.len() - 1
     }
 
+    /// Index of node `name`, named by `field` of `component`.
     pub(super) fn node(
         &self,
         component: &str,
@@ -101,6 +102,7 @@ impl Graph<'_> {
         })
     }
 
+    /// Index of node `name`, which must be a chamber.
     pub(super) fn chamber_node(
         &self,
         component: &str,
@@ -123,6 +125,7 @@ impl Graph<'_> {
         }
     }
 
+    /// Whether node `i` is a source or the atmosphere.
     pub(super) fn is_boundary(&self, i: usize) -> bool {
         matches!(self.nodes[i].kind, NodeKind::Boundary { .. })
     }

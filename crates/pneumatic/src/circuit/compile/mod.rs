@@ -36,27 +36,36 @@ use settings::Settings;
 
 /// Element before unknowns are allocated.
 struct Draft {
+    /// Element name (the component's, or `component.branch`).
     name: String,
+    /// Component it belongs to.
     component: String,
+    /// Node of port a (positive flow from a to b).
     a: usize,
+    /// Node of port b.
     b: usize,
     law: DraftLaw,
     entry: EntryTemperature,
+    /// Root function of its switching zone, if it has one.
     zone: Option<RootKind>,
 }
 
 /// Flow law of a draft element: complete, or waiting for the unknowns it owns.
 enum DraftLaw {
+    /// A law without unknowns.
     Ready(Law),
+    /// Eq. 2.16; will own its mass flow.
     IncDiff {
         pipe: IncompressiblePipe,
         density: Density,
     },
+    /// Eq. 2.27; will own its mass flow.
     FannoDiff {
         table: FannoTable,
         area_m2: f64,
         alpha_per_kg: f64,
     },
+    /// Eqs. 2.30–2.34; will own its face flows and cell states.
     Discretised(DiscretisedPipe),
 }
 

@@ -25,6 +25,7 @@ pub(super) struct Settings {
 }
 
 impl Settings {
+    /// Validates the sections `[gas]`, `[ambient]`, `[initial]` and `[options]`, in this order.
     pub(super) fn from_spec(ctx: &Ctx, spec: &CircuitSpec) -> Result<Settings, BuildError> {
         let gas = Gas {
             gamma: ctx.check("gas", "gamma", spec.gas.gamma, spec.gas.gamma > 1.0, "> 1")?,
